@@ -1,0 +1,3 @@
+#include "core/log.h"
+
+void (*log_sink)(const char* text);

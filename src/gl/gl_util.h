@@ -1,0 +1,23 @@
+// Small GL helpers the render stages share.
+#pragma once
+#include "gl/gl_api.h"
+
+// Compiles and links a program from one source per stage (0 to skip a stage). Returns 0 on
+// failure, after logging the info log where GL_DIAGNOSTICS is on.
+unsigned gl_program(const char* vertex, const char* fragment);
+unsigned gl_compute_program(const char* compute);
+
+// An immutable 2D texture (`levels` mips), linear filtering, clamped or repeating.
+unsigned gl_texture_2d(GLenum internal_format, int width, int height, int levels, bool repeat);
+
+// A framebuffer object with one colour texture (and optionally a depth texture).
+struct RenderTarget {
+    unsigned framebuffer, color, depth;
+    int width, height;
+};
+RenderTarget gl_render_target(GLenum color_format, int width, int height, bool with_depth);
+void gl_render_target_free(RenderTarget& target);
+
+// Reads the bound read framebuffer's `width` x `height` RGB8 pixels, rows top-down as image
+// files store them (GL's rows run bottom-up).
+void gl_read_rgb_top_down(int width, int height, unsigned char* rgb);

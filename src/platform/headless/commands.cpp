@@ -1,0 +1,112 @@
+// render, bench and info: the runner's everyday commands.
+#include "platform/headless/image.h"
+#include "platform/headless/runner.h"
+#include "gl/gl_util.h"
+#include <algorithm>
+#include <chrono>
+#include <stdio.h>
+
+namespace {
+
+double now_seconds()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+const char* stage_names[STAGE_COUNT] = {"textures", "meshes", "probe", "irradiance", "prefilter",
+                                        "brdf_lut"};
+
+struct StageTimer {
+    double stage_start[STAGE_COUNT + 1] = {};
+    int current = -1;
+};
+
+bool time_stage(int stage, float, void* user)
+{
+    StageTimer& timer = *static_cast<StageTimer*>(user);
+    gl.Finish(); // GL work of the previous stage counts to it, not to the next
+    timer.stage_start[stage] = now_seconds();
+    timer.current = stage;
+    return true;
+}
+
+}  // namespace
+
+int command_render(int argc, char** argv)
+{
+    Options options;
+    if (!parse_options(argc, argv, 2, "--backend --scene --size --time --out", options)) return EXIT_USAGE;
+    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (!options.has_size) return usage_error("render needs --size WxH");
+    if (options.times.empty()) return usage_error("render needs at least one --time T");
+    std::string error;
+    if (!ensure_output_dir(options.out, error)) return usage_error(error);
+    if (int code = start_session(options, nullptr, nullptr)) return code;
+    std::vector<unsigned char> rgb;
+    for (float time : options.times) {
+        render_rgb(time, options.width, options.height, rgb);
+        char name[256];
+        snprintf(name, sizeof name, "/%s_%s_%dx%d_%.3f.png", options.scene_name.c_str(),
+                 backend_name(options.backend), options.width, options.height, time);
+        if (!write_png(options.out + name, options.width, options.height, rgb.data(), error)) {
+            fprintf(stderr, "intro-headless: %s\n", error.c_str());
+            return EXIT_FAILED;
+        }
+        printf("%s%s\n", options.out.c_str(), name);
+    }
+    end_session(options);
+    return EXIT_OK;
+}
+
+int command_bench(int argc, char** argv)
+{
+    Options options;
+    if (!parse_options(argc, argv, 2, "--backend --scene --size --frames", options)) return EXIT_USAGE;
+    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (!options.has_size) return usage_error("bench needs --size WxH");
+    StageTimer timer;
+    double start = now_seconds();
+    if (int code = start_session(options, time_stage, &timer)) return code;
+    printf("bench: %s back end, scene %s, %dx%d, %d frames\n", backend_name(options.backend),
+           options.scene_name.c_str(), options.width, options.height, options.frames);
+    printf("precalc total %.3f s (context and shaders included)\n",
+           timer.stage_start[STAGE_COUNT] - start);
+    for (int s = 0; s < STAGE_COUNT; ++s)
+        printf("  %-11s %8.3f s\n", stage_names[s], timer.stage_start[s + 1] - timer.stage_start[s]);
+
+    std::vector<double> ms;
+    std::vector<unsigned char> rgb;
+    RenderTarget target = gl_render_target(GL_RGBA8, options.width, options.height, false);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    Viewport all = {0, 0, options.width, options.height};
+    intro::frame(0, all); // warm-up: first-use costs (shader variants, allocations) excluded
+    gl.Finish();
+    for (int i = 0; i < options.frames; ++i) {
+        float t = options.frames > 1 ? intro::duration() * i / (options.frames - 1) : 0;
+        double t0 = now_seconds();
+        intro::frame(t, all);
+        gl.Finish();
+        ms.push_back((now_seconds() - t0) * 1000);
+    }
+    std::sort(ms.begin(), ms.end());
+    printf("frame ms: min %.2f  median %.2f  max %.2f\n", ms.front(), ms[ms.size() / 2], ms.back());
+    end_session(options);
+    return EXIT_OK;
+}
+
+int command_info(int argc, char** argv)
+{
+    Options options;
+    if (!parse_options(argc, argv, 2, "--backend --scene", options)) return EXIT_USAGE;
+    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (int code = start_session(options, nullptr, nullptr)) return code;
+    const intro::Stats& s = intro::stats();
+    printf("{\"scene\": \"%s\", \"duration\": %.3f, \"lights\": %d, \"textures\": %d, "
+           "\"meshes\": %d, \"triangles\": %d, \"joints\": %d, \"keyframes\": %d, "
+           "\"shader_bytes\": %d, \"gl_renderer\": \"%s\"}\n",
+           options.scene_name.c_str(), intro::duration(), s.lights, s.textures, s.meshes,
+           s.triangles, s.joints, s.keyframes, s.shader_bytes,
+           (const char*)gl.GetString(GL_RENDERER));
+    end_session(options);
+    return EXIT_OK;
+}

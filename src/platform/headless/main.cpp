@@ -1,0 +1,43 @@
+// intro-headless: the intro's core on Linux without a window, through EGL or OSMesa.
+#include "platform/headless/runner.h"
+#include <stdio.h>
+#include <string.h>
+
+namespace {
+
+struct Command {
+    const char* name;
+    int (*run)(int argc, char** argv);
+    const char* usage;
+};
+
+const Command commands[] = {
+    {"render", command_render,
+     "render [--backend egl|osmesa] [--scene NAME] --size WxH --time T [--time T ...] --out DIR"},
+    {"bench", command_bench, "bench [--backend egl|osmesa] [--scene NAME] --size WxH [--frames N]"},
+    {"info", command_info, "info [--backend egl|osmesa] [--scene NAME]"},
+};
+
+void print_usage(FILE* to)
+{
+    fprintf(to, "usage: intro-headless COMMAND ...\n");
+    for (const Command& c : commands) fprintf(to, "  intro-headless %s\n", c.usage);
+    fprintf(to, "exit codes: 0 ok, 1 failure, 2 bad command line, 3 no GL context\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc < 2) {
+        print_usage(stderr);
+        return EXIT_USAGE;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
+        print_usage(stdout);
+        return EXIT_OK;
+    }
+    for (const Command& c : commands)
+        if (!strcmp(argv[1], c.name)) return c.run(argc, argv);
+    return usage_error(std::string("unknown command '") + argv[1] + "' (try --help)");
+}

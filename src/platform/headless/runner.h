@@ -1,0 +1,45 @@
+// The headless runner's shared parts: options, the GL session, exit codes.
+#pragma once
+#include "core/intro.h"
+#include "platform/headless/backend.h"
+#include <string>
+#include <vector>
+
+// Exit codes, as README documents them.
+enum ExitCode { EXIT_OK = 0, EXIT_FAILED = 1, EXIT_USAGE = 2, EXIT_NO_CONTEXT = 3 };
+
+struct Options {
+    Backend backend = Backend::egl;
+    SceneId scene = SCENE_INTRO;
+    std::string scene_name = "intro";
+    int width = 0, height = 0;
+    bool has_size = false;
+    std::vector<float> times;
+    std::string out;
+    int frames = 60;
+    float fps = 0;
+    float from = -1, to = -1;
+    std::vector<std::string> positional;
+};
+
+// Parses argv[first..] accepting only the options named in `allowed` (e.g. "--size --out").
+// On error prints one line to stderr and returns false.
+bool parse_options(int argc, char** argv, int first, const char* allowed, Options& options);
+
+// Prints "intro-headless: message" and returns EXIT_USAGE.
+int usage_error(const std::string& message);
+
+// Creates the back end's context and runs the intro's precalc; `progress` may be null.
+// Returns EXIT_OK, or EXIT_NO_CONTEXT / EXIT_FAILED after printing why.
+int start_session(const Options& options, ProgressFn progress, void* user);
+void end_session(const Options& options);
+
+// Renders instant `time` into an offscreen RGB8 image, rows top-down.
+void render_rgb(float time, int width, int height, std::vector<unsigned char>& rgb);
+
+// Checks that `dir` is a writable folder (creating it if missing).
+bool ensure_output_dir(const std::string& dir, std::string& error);
+
+int command_render(int argc, char** argv);
+int command_bench(int argc, char** argv);
+int command_info(int argc, char** argv);

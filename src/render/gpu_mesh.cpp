@@ -1,0 +1,44 @@
+#include "render/gpu_mesh.h"
+#include "gl/gl_api.h"
+#include <stddef.h>
+
+GpuMesh gpu_mesh_upload(const Mesh& mesh)
+{
+    GpuMesh gpu;
+    gpu.index_count = mesh.index_count;
+    gl.CreateBuffers(1, &gpu.vertex_buffer);
+    gl.NamedBufferStorage(gpu.vertex_buffer, sizeof(Vertex) * mesh.vertex_count, mesh.vertices, 0);
+    gl.CreateBuffers(1, &gpu.index_buffer);
+    gl.NamedBufferStorage(gpu.index_buffer, sizeof(unsigned) * mesh.index_count, mesh.indices, 0);
+    gl.CreateVertexArrays(1, &gpu.vertex_array);
+    unsigned va = gpu.vertex_array;
+    gl.VertexArrayVertexBuffer(va, 0, gpu.vertex_buffer, 0, sizeof(Vertex));
+    gl.VertexArrayElementBuffer(va, gpu.index_buffer);
+    // Attribute locations match shaders/scene.vert.
+    struct Attribute {
+        unsigned char size, type_is_byte, offset;
+    };
+    static const Attribute attributes[] = {
+        {3, 0, offsetof(Vertex, position)}, {3, 0, offsetof(Vertex, normal)},
+        {3, 0, offsetof(Vertex, tangent)},  {2, 0, offsetof(Vertex, uv)},
+        {3, 0, offsetof(Vertex, weights)},  {3, 1, offsetof(Vertex, joints)},
+        {1, 1, offsetof(Vertex, material)},
+    };
+    for (unsigned i = 0; i < sizeof attributes / sizeof *attributes; ++i) {
+        gl.EnableVertexArrayAttrib(va, i);
+        if (attributes[i].type_is_byte)
+            gl.VertexArrayAttribIFormat(va, i, attributes[i].size, GL_UNSIGNED_BYTE,
+                                        attributes[i].offset);
+        else
+            gl.VertexArrayAttribFormat(va, i, attributes[i].size, GL_FLOAT, GL_FALSE,
+                                       attributes[i].offset);
+        gl.VertexArrayAttribBinding(va, i, 0);
+    }
+    return gpu;
+}
+
+void gpu_mesh_draw(const GpuMesh& mesh)
+{
+    gl.BindVertexArray(mesh.vertex_array);
+    gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, 0);
+}

@@ -1,0 +1,11 @@
+// A Mesh on the GPU: one vertex buffer, one index buffer, one vertex array.
+#pragma once
+#include "content/mesh.h"
+
+struct GpuMesh {
+    unsigned vertex_array, vertex_buffer, index_buffer;
+    int index_count;
+};
+
+GpuMesh gpu_mesh_upload(const Mesh& mesh);
+void gpu_mesh_draw(const GpuMesh& mesh);
