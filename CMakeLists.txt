@@ -116,10 +116,12 @@ add_executable(intro-headless ${HEADLESS_SOURCES})
 target_link_libraries(intro-headless PRIVATE intro_core PkgConfig::EGL PkgConfig::OSMESA PNG::PNG)
 target_compile_options(intro-headless PRIVATE ${WARNINGS})
 
-# Unit tests: the core's helpers and the runtime replacements, against libm.
+# Unit tests: the core's helpers and the runtime replacements, against libm. Tests that need GL
+# create a headless context through the runner's back end (tests/unit/gl_context.h).
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/*.cpp)
-add_executable(unit-tests ${UNIT_TEST_SOURCES} ${RUNTIME_SOURCES})
-target_link_libraries(unit-tests PRIVATE intro_core GTest::gtest_main)
+add_executable(unit-tests ${UNIT_TEST_SOURCES} ${RUNTIME_SOURCES}
+    ${CMAKE_SOURCE_DIR}/src/platform/headless/backend.cpp)
+target_link_libraries(unit-tests PRIVATE intro_core GTest::gtest_main PkgConfig::EGL PkgConfig::OSMESA)
 set_target_properties(unit-tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(unit-tests DISCOVERY_TIMEOUT 60)
 

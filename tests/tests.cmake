@@ -1,2 +1,41 @@
 # Test registration beyond the unit tests (included from CMakeLists.txt, native build only).
+# Python test scripts use Debian's python3 (numpy, PIL and pefile come from Debian packages).
+set(HOST_PYTHON /usr/bin/python3)
 set(RUNNER ${CMAKE_BINARY_DIR}/intro-headless)
+set(T ${CMAKE_SOURCE_DIR}/tests)
+
+# ---- shaders and the exe's make-up ------------------------------------------------------------
+add_test(NAME shaders_compile COMMAND ${HOST_PYTHON} ${T}/shaders/compile_all.py ${CMAKE_SOURCE_DIR}/shaders)
+add_test(NAME exe_pe_checks COMMAND ${HOST_PYTHON} ${T}/exe/pe_checks.py
+    ${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe)
+
+# ---- the runner's command line --------------------------------------------------------------------
+add_test(NAME runner_cli COMMAND ${HOST_PYTHON} ${T}/runner/cli_test.py ${RUNNER})
+
+# ---- golden frames, both back ends ------------------------------------------------------------------
+foreach(backend egl osmesa)
+    add_test(NAME golden_${backend} COMMAND ${HOST_PYTHON} ${T}/golden/golden.py check
+        --runner ${RUNNER} --backend ${backend} --out ${CMAKE_BINARY_DIR}/golden-${backend})
+endforeach()
+add_test(NAME golden_backends_agree COMMAND ${HOST_PYTHON} ${T}/golden/golden.py backends
+    --runner ${RUNNER} --out ${CMAKE_BINARY_DIR}/golden-backends)
+add_test(NAME golden_harness_goes_red COMMAND ${HOST_PYTHON} ${T}/golden/golden.py selftest)
+
+# ---- the exe under 32-bit Wine on Xvfb ------------------------------------------------------------
+add_test(NAME wine_setup COMMAND ${HOST_PYTHON} ${T}/wine/wine_fixture.py setup ${CMAKE_BINARY_DIR})
+add_test(NAME wine_cleanup COMMAND ${HOST_PYTHON} ${T}/wine/wine_fixture.py cleanup ${CMAKE_BINARY_DIR})
+set_tests_properties(wine_setup PROPERTIES FIXTURES_SETUP wine)
+set_tests_properties(wine_cleanup PROPERTIES FIXTURES_CLEANUP wine)
+add_test(NAME wine_end_to_end COMMAND ${HOST_PYTHON} ${T}/wine/wine_e2e.py ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/intro.exe)
+add_test(NAME wine_pixels COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/intro-test.exe 2.000 640x360 8.000 640x360)
+set(WINE_TESTS wine_end_to_end wine_pixels)
+set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 600)
+
+# ---- fragments of the other tools' tests ----------------------------------------------------------
+foreach(fragment glslmin/glslmin.cmake pack/pack_tests.cmake package/package.cmake pbr/pbr.cmake)
+    if(EXISTS ${T}/${fragment})
+        include(${T}/${fragment})
+    endif()
+endforeach()

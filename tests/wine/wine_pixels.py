@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""`intro-test.exe /capture T WxH FILE.bmp` under Wine must match the headless golden of the
+same instant. Tolerance: the exe's CPU maths is 32-bit x87 at -Os -ffast-math, the runner's
+x86-64 SSE, so camera matrices differ in the last bits; a few pixels along edges may flip.
+usage: wine_pixels.py BUILD_DIR EXE T WxH [T WxH ...]"""
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "golden"))
+from wine_fixture import wine_env  # noqa: E402
+import golden  # noqa: E402
+
+MAX_ABS = 64       # a flipped edge pixel may differ a lot ...
+MIN_PSNR = 30.0    # ... but the frame as a whole must agree closely
+
+
+def main():
+    build, exe, pairs = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3:]
+    env = wine_env(build)
+    out = tempfile.mkdtemp(prefix="wine-pixels-", dir=build)
+    failures = 0
+    for t, size in zip(pairs[0::2], pairs[1::2]):
+        bmp = os.path.join(out, f"capture_{size}_{float(t):.3f}.bmp")
+        r = subprocess.run(["wine", exe, "/capture", t, size, bmp], env=env, timeout=300,
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if r.returncode != 0 or not os.path.exists(bmp):
+            print(f"FAIL: /capture {t} {size} exited {r.returncode}\n{r.stdout}")
+            failures += 1
+            continue
+        reference = os.path.join(HERE, "..", "golden", f"intro_{size}_{float(t):.3f}.png")
+        a, b = golden.load_rgb(reference), golden.load_rgb(bmp)
+        max_abs, psnr = golden.difference(a, b)
+        ok = golden.within(MAX_ABS, MIN_PSNR, max_abs, psnr)
+        print(f"{'ok  ' if ok else 'FAIL'} t={t} {size}: Wine capture vs golden: max abs diff {max_abs}, "
+              f"PSNR {psnr:.2f} dB (tolerance: max abs {MAX_ABS}, PSNR >= {MIN_PSNR})")
+        if not ok:
+            golden.write_diff(a, b, bmp.replace(".bmp", "_diff.png"))
+            failures += 1
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

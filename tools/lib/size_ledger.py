@@ -1,0 +1,129 @@
+#!/usr/bin/python3
+"""The size ledger: where the exe's bytes go. Printed by every tools/build, written to
+build/size.txt, compared with the committed tests/size-ledger.txt (the delta is the cost of the
+change). `size_ledger.py BUILD --update` rewrites the committed ledger: commit it with the
+change that moved the bytes.
+
+Shader figures: raw = source with includes resolved; embedded = the text the ship exe carries
+(minified when the minifier runs); compressed = xz -9e raw LZMA1 of the embedded text, a
+stand-in for the packer's model (and the packer's own figure where its report exists)."""
+import lzma
+import os
+import re
+import sys
+
+import pefile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+LEDGER = os.path.join(ROOT, "tests", "size-ledger.txt")
+STAGES = (".vert", ".frag", ".comp", ".geom", ".tesc", ".tese")
+
+
+def lzma_raw(data):
+    return len(lzma.compress(data, format=lzma.FORMAT_RAW,
+                             filters=[{"id": lzma.FILTER_LZMA1, "preset": 9 | lzma.PRESET_EXTREME}]))
+
+
+def resolve(path, seen):
+    out = []
+    for line in open(path):
+        m = re.match(r'\s*#\s*include\s+"([^"]+)"', line)
+        if m:
+            target = os.path.join(os.path.dirname(path), m.group(1))
+            if target not in seen:
+                seen.add(target)
+                out.append(resolve(target, seen))
+            continue
+        out.append(line)
+    return "".join(out)
+
+
+def header_strings(path):
+    """name -> bytes of each `static const char name[] = "..." "...";` in a generated header."""
+    text = open(path).read()
+    found = {}
+    for m in re.finditer(r'static const char (\w+)\[\]\s*=\s*((?:"(?:[^"\\]|\\.)*"\s*)+);', text):
+        pieces = re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(2))
+        raw = "".join(pieces)
+        found[m.group(1)] = raw.encode().decode("unicode_escape").encode("latin-1")
+    return found
+
+
+def measure(build):
+    entries = []  # (key, value)
+    exe = os.path.join(build, "intro.exe")
+    unpacked = os.path.join(build, "intro-unpacked.exe")
+    entries.append(("exe.packed_bytes", os.path.getsize(exe)))
+    entries.append(("exe.unpacked_bytes", os.path.getsize(unpacked)))
+    pe = pefile.PE(unpacked, fast_load=True)
+    kinds = {".text": "code", ".rdata": "rodata", ".data": "data", ".idata": "imports", ".bss": "bss"}
+    for s in pe.sections:
+        name = s.Name.rstrip(b"\0").decode()
+        kind = kinds.get(name, name.strip("."))
+        size = s.Misc_VirtualSize if name == ".bss" else s.SizeOfRawData
+        entries.append((f"exe.section.{kind}", size))
+    with open(unpacked, "rb") as f:
+        entries.append(("exe.unpacked_lzma_bytes", lzma_raw(f.read())))
+    header = os.path.join(build, "win32", "gen-intro-unpacked", "shaders.h")
+    shaders = header_strings(header) if os.path.exists(header) else {}
+    total_raw = total_embedded = 0
+    all_text = b""
+    for path in sorted(os.listdir(os.path.join(ROOT, "shaders"))):
+        if not path.endswith(STAGES):
+            continue
+        name = "shader_" + re.sub(r"[.\-]", "_", path)
+        raw = len(resolve(os.path.join(ROOT, "shaders", path), set()).encode())
+        embedded = shaders.get(name, b"")
+        total_raw += raw
+        total_embedded += len(embedded)
+        all_text += embedded
+        entries.append((f"shader.{path}.raw", raw))
+        entries.append((f"shader.{path}.embedded", len(embedded)))
+        entries.append((f"shader.{path}.compressed", lzma_raw(embedded) if embedded else 0))
+    entries.append(("shaders.raw", total_raw))
+    entries.append(("shaders.embedded", total_embedded))
+    entries.append(("shaders.compressed_together", lzma_raw(all_text) if all_text else 0))
+    return entries
+
+
+def read_ledger(path):
+    values = {}
+    if os.path.exists(path):
+        for line in open(path):
+            if line.strip() and not line.startswith("#"):
+                key, value = line.split()[:2]
+                values[key] = int(value)
+    return values
+
+
+def main():
+    build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build")
+    entries = measure(build)
+    committed = read_ledger(LEDGER)
+    lines = []
+    for key, value in entries:
+        old = committed.get(key)
+        delta = "" if old is None else f"{value - old:+d}" if value != old else "="
+        lines.append(f"{key:<44} {value:>8} {delta:>8}")
+    report = os.path.join(build, "intro.exe.report.txt")
+    head = ["size ledger (bytes; delta against tests/size-ledger.txt)"]
+    values = dict(entries)
+    head.append(f"intro.exe {values['exe.packed_bytes']} bytes of 65536 "
+                f"({65536 - values['exe.packed_bytes']} left); unpacked {values['exe.unpacked_bytes']}, "
+                f"xz raw LZMA of the unpacked exe {values['exe.unpacked_lzma_bytes']}")
+    if os.path.exists(report):
+        head.append("packer report: " + report)
+    text = "\n".join(head + lines) + "\n"
+    with open(os.path.join(build, "size.txt"), "w") as f:
+        f.write(text)
+    print(text, end="")
+    if "--update" in sys.argv:
+        with open(LEDGER, "w") as f:
+            f.write("# Size ledger, written by tools/lib/size_ledger.py --update; compare with build/size.txt\n")
+            for key, value in entries:
+                f.write(f"{key} {value}\n")
+        print(f"updated {os.path.relpath(LEDGER, ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
