@@ -28,11 +28,13 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag
     ${CMAKE_SOURCE_DIR}/shaders/*.comp ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
 
+file(GLOB GLSLMIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/glslmin_lib/*.py)
+
 # Generates ${dir}/shaders.h from shaders/: readable (comments and blank space stripped) or
 # minified. Generated headers live in the build tree only.
 function(intro_shader_header dir minified)
     set(header ${dir}/shaders.h)
-    set(tool ${CMAKE_SOURCE_DIR}/tools/lib/embed_shaders.py)
+    set(tool ${CMAKE_SOURCE_DIR}/tools/glslmin)
     if(minified)
         set(mode)
     else()
@@ -41,7 +43,7 @@ function(intro_shader_header dir minified)
     add_custom_command(OUTPUT ${header}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
         COMMAND ${PYTHON3} ${tool} --format header ${mode} -o ${header} ${SHADER_FILES}
-        DEPENDS ${SHADER_FILES} ${tool}
+        DEPENDS ${SHADER_FILES} ${tool} ${GLSLMIN_SOURCES}
         COMMENT "Embedding shaders (${dir})")
 endfunction()
 

@@ -1,0 +1,18 @@
+#version 460
+layout(location = 0) out vec4 o;
+uniform float u1;
+uniform float u2;
+const float K1 = 1.5;
+const float K2 = 2.5;
+void main()
+{
+    float a = u1;
+    float b;
+    float c = a * K1;
+    vec2 v = vec2(u2);
+    vec2 w = v * K2;
+    int i = 1;
+    const int j = 2;
+    b = c + a;
+    o = vec4(a, b, c, float(i + j)) + vec4(v, w);
+}

@@ -1,0 +1,2 @@
+#version 460
+layout(local_size_x=8,local_size_y=8,local_size_z=1)in;layout(binding=0,rgba16f)uniform readonly image2D srcImage;layout(binding=1,rgba16f)uniform writeonly image2D dstImage;layout(std430,binding=2)buffer Stats{uint counter;float values[];};shared vec4 b[64];const int a=2;void main(){ivec2 e=ivec2(gl_GlobalInvocationID.xy);uint f=gl_LocalInvocationIndex;b[f]=imageLoad(srcImage,e);barrier();vec4 c=vec4(0);for(int d=-a;d<=a;++d)c+=b[(f+uint(d+64))%64u];uint g=atomicAdd(counter,1u);values[g]=c.x;imageStore(dstImage,e,c/float(2*a+1));}

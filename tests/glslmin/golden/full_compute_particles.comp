@@ -1,0 +1,2 @@
+#version 460
+layout(local_size_x=64)in;struct a{vec4 position;vec4 velocity;};layout(std430,binding=0)buffer Particles{a particles[];};layout(location=0)uniform float b;vec3 c(){return vec3(0,-9.81,0);}void d(inout a b,float e){b.velocity.xyz+=c()*e;b.position.xyz+=b.velocity.xyz*e;if(b.position.y<0.){b.position.y=-b.position.y;b.velocity.y*=-.5;}}void main(){uint e=gl_GlobalInvocationID.x;if(e>=uint(particles.length()))return;a f=particles[e];d(f,b);particles[e]=f;}

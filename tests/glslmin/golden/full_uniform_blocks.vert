@@ -1,0 +1,2 @@
+#version 460
+layout(std140,binding=0)uniform Camera{mat4 view;mat4 projection;vec4 eye;}c;layout(std140,binding=1)uniform Frame{float time;mat4 joints[32];};layout(location=0)in vec3 d;layout(location=1)in uvec3 a;layout(location=2)in vec3 b;layout(location=0)out vec3 e;out gl_PerVertex{vec4 gl_Position;};void main(){mat4 g=joints[a.x]*b.x+joints[a.y]*b.y+joints[a.z]*b.z;vec4 f=g*vec4(d,1);f.y+=sin(time)*.01;e=f.xyz-c.eye.xyz;gl_Position=c.projection*c.view*f;}
