@@ -107,7 +107,7 @@ set(WARNINGS -Wall -Wextra -Wundef -Wno-missing-field-initializers)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The core, once, for the runner and the tests alike.
-intro_shader_header(${CMAKE_BINARY_DIR}/gen TRUE)
+intro_shader_header(${CMAKE_BINARY_DIR}/gen FALSE)
 add_library(intro_core STATIC ${CORE_SOURCES} ${CMAKE_BINARY_DIR}/gen/shaders.h)
 target_include_directories(intro_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/gen)
 target_compile_definitions(intro_core PUBLIC INTRO_HEADLESS=1)
