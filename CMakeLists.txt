@@ -106,17 +106,27 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(WARNINGS -Wall -Wextra -Wundef -Wno-missing-field-initializers)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The core, once, for the runner and the tests alike.
-intro_shader_header(${CMAKE_BINARY_DIR}/gen FALSE)
-add_library(intro_core STATIC ${CORE_SOURCES} ${CMAKE_BINARY_DIR}/gen/shaders.h)
-target_include_directories(intro_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/gen)
-target_compile_definitions(intro_core PUBLIC INTRO_HEADLESS=1)
-target_compile_options(intro_core PRIVATE ${WARNINGS})
+# The core, once, for the runner and the tests alike (readable shaders, as config.h says for
+# non-ship builds). A second copy with the ship build's minified shaders backs
+# intro-headless-minified, which proves the minifier changes no frame.
+function(intro_core_library name gen_dir minified)
+    intro_shader_header(${gen_dir} ${minified})
+    add_library(${name} STATIC ${CORE_SOURCES} ${gen_dir}/shaders.h)
+    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${gen_dir})
+    target_compile_definitions(${name} PUBLIC INTRO_HEADLESS=1)
+    target_compile_options(${name} PRIVATE ${WARNINGS})
+endfunction()
+intro_core_library(intro_core ${CMAKE_BINARY_DIR}/gen FALSE)
+intro_core_library(intro_core_minified ${CMAKE_BINARY_DIR}/gen-minified TRUE)
 
 file(GLOB HEADLESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/platform/headless/*.cpp)
-add_executable(intro-headless ${HEADLESS_SOURCES})
-target_link_libraries(intro-headless PRIVATE intro_core PkgConfig::EGL PkgConfig::OSMESA PNG::PNG)
-target_compile_options(intro-headless PRIVATE ${WARNINGS})
+foreach(variant "" "-minified")
+    string(REPLACE "-" "_" suffix "${variant}")
+    add_executable(intro-headless${variant} ${HEADLESS_SOURCES})
+    target_link_libraries(intro-headless${variant} PRIVATE intro_core${suffix} PkgConfig::EGL
+        PkgConfig::OSMESA PNG::PNG)
+    target_compile_options(intro-headless${variant} PRIVATE ${WARNINGS})
+endforeach()
 
 # Unit tests: the core's helpers and the runtime replacements, against libm. Tests that need GL
 # create a headless context through the runner's back end (tests/unit/gl_context.h).

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Golden frames: render every row of manifest.txt headlessly and compare with tests/golden/.
 
-  golden.py check  --runner R --backend egl|osmesa --out DIR   each frame vs its golden + hash record
+  golden.py check  --runner R --backend egl|osmesa --out DIR [--exact]
+                                                               each frame vs its golden + hash record
   golden.py backends --runner R --out DIR                      EGL and OSMesa agree with each other
   golden.py regen  --runner R                                  the one explicit command that rewrites
                                                                goldens and hashes (commit says why)
@@ -134,7 +135,11 @@ def check(args):
             continue
         recorded = hashes.get((r.golden_name, args.backend))
         actual = pixel_hash(frame)
-        if recorded != actual:
+        if recorded != actual and args.exact:
+            failures += 1
+            print(f"FAIL {r.render_name(args.backend)}: --exact: pixels differ from the hash record "
+                  f"({(recorded or 'none')[:12]} recorded, {actual[:12]} now)")
+        elif recorded != actual:
             warnings += 1
             print(f"WARN {r.render_name(args.backend)}: pixels differ from the hash record "
                   f"({(recorded or 'none')[:12]} recorded, {actual[:12]} now) but within tolerance; "
@@ -222,6 +227,8 @@ def main():
     c.add_argument("--runner", required=True)
     c.add_argument("--backend", choices=["egl", "osmesa"], required=True)
     c.add_argument("--out", required=True)
+    c.add_argument("--exact", action="store_true",
+                   help="fail unless every frame's pixels equal the hash record (same renderer, other build)")
     b = sub.add_parser("backends")
     b.add_argument("--runner", required=True)
     b.add_argument("--out", required=True)
