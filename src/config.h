@@ -30,3 +30,45 @@
 #define ASPECT_H 9
 #define WINDOWED_WIDTH 1280 // `intro.exe /w`
 #define WINDOWED_HEIGHT 720
+
+// ---- lighting (PBR + IBL precalc, src/precompute/ibl.cpp) -------------------------------------
+// Sized for Mesa llvmpipe on 2 cores: the four IBL stages together take about a second there.
+#define PROBE_SIZE 128            // environment probe cube face (RGBA16F, full mip chain)
+#define PROBE_NEAR 0.05f
+#define PROBE_FAR 100.f
+#define IRRADIANCE_SIZE 32        // irradiance cube face (eq. 3.1)
+#define IRRADIANCE_PHI_STEPS 64   // N1: phi over [0, 2 pi)
+#define IRRADIANCE_THETA_STEPS 16 // N2: theta over [0, pi / 2)
+#define PREFILTER_SIZE PROBE_SIZE // mip 0 = roughness 0 = the probe itself
+#define PREFILTER_LEVELS 6        // roughness = level / (levels - 1): 128, 64, 32, 16, 8, 4
+#define PREFILTER_SAMPLES 64      // GGX importance samples (Hammersley) per texel, levels >= 1
+#define BRDF_LUT_SIZE 64          // x = n.v, y = roughness, samples at texel centres
+#define BRDF_LUT_SAMPLES 512
+#define EXPOSURE 1.0f             // scene radiance scale before the tone curve
+// The probe: room centre, 1.2 m up (the robot's chest; the probe sees the room without the
+// robot), lit by the room's lights at their full (end of timeline) intensity.
+#define PROBE_POINT 0.f, 1.2f, 0.f
+
+// ---- content (src/content) ---------------------------------------------------------------
+// Side of every material layer (albedo, surface, normal maps are TEXTURE_SIZE^2 RGBA8 each).
+// CPU cost at 512: about 0.3 s for all ten layers natively (-O2, on a loaded 2-core machine);
+// memory 1 MiB per map, plus 6 MiB of float scratch while a layer is generated.
+#ifndef TEXTURE_SIZE
+#define TEXTURE_SIZE 512
+#endif
+#if TEXTURE_SIZE & (TEXTURE_SIZE - 1) || TEXTURE_SIZE < 64
+#error TEXTURE_SIZE must be a power of two >= 64 (the generators wrap with masks)
+#endif
+
+// Rewriting steps of the robot's L-system (content/robot.cpp). 5 yields the full robot;
+// fewer steps leave non-terminal symbols that instantiate nothing (a smaller robot).
+#define ROBOT_LSYSTEM_STEPS 5
+
+// Point lights exported by content_lights(): room first, then the corridor near to far.
+#define ROOM_LIGHT_COUNT 2
+#define CORRIDOR_LIGHT_COUNT 10
+#define CONTENT_LIGHT_COUNT (ROOM_LIGHT_COUNT + CORRIDOR_LIGHT_COUNT)
+
+// World units (metres) per repeat of the tiling room materials.
+#define TREAD_UV_SCALE 0.5f
+#define BRICK_UV_SCALE 1.0f
