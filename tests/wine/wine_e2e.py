@@ -7,6 +7,7 @@
 3. with MESA_GL_VERSION_OVERRIDE=3.3 the exe shows its message box; the test presses Return in
    it (xdotool) and expects exit code 1.
 usage: wine_e2e.py BUILD_DIR EXE"""
+import json
 import os
 import subprocess
 import sys
@@ -21,7 +22,7 @@ from wine_fixture import wine_env  # noqa: E402
 
 MEAN_BOUND = 12.0       # per channel, 0..255: the scene's mean colour, not its details
 SHOT_AFTER = 6.0        # seconds after the window appears
-HEADLESS_TIMES = [0.5 * i for i in range(0, 31)]
+HEADLESS_SPAN = 15.0    # headless instants 0, 0.5, ... up to this (precalc + start-up vary)
 
 
 def windows(env, name="intro"):
@@ -68,23 +69,7 @@ def main():
     if mean.max() < 4:
         proc.kill()
         sys.exit("FAIL: the window is black")
-    cmd = [runner, "render", "--size", f"{w}x{h}", "--out", out]
-    for t in HEADLESS_TIMES:
-        cmd += ["--time", f"{t:.3f}"]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    best = None
-    for t in HEADLESS_TIMES:
-        frame = np.asarray(Image.open(os.path.join(out, f"intro_egl_{w}x{h}_{t:.3f}.png")).convert("RGB"),
-                           dtype=np.float64)
-        distance = np.abs(frame.reshape(-1, 3).mean(axis=0) - mean).max()
-        if best is None or distance < best[0]:
-            best = (distance, t)
-    print(f"closest headless frame: t={best[1]:.1f} s, mean colour distance {best[0]:.2f} (bound {MEAN_BOUND})")
-    if best[0] > MEAN_BOUND:
-        proc.kill()
-        sys.exit("FAIL: the screenshot does not resemble the headless frames")
-
-    # 2. Escape quits with exit code 0.
+    # 2. Escape quits with exit code 0 (right after the screenshot: the intro must still run).
     subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
     subprocess.run(["xdotool", "key", "Escape"], env=env, check=True)
     t0 = time.time()
@@ -95,6 +80,23 @@ def main():
     print(f"Escape: exit code {code} after {time.time() - t0:.2f} s")
     if code != 0:
         sys.exit("FAIL: exit code after Escape is not 0")
+
+    info = json.loads(subprocess.run([runner, "info"], stdout=subprocess.PIPE, check=True, text=True).stdout)
+    times = [0.5 * i for i in range(int(2 * min(HEADLESS_SPAN, info["duration"])) + 1)]
+    cmd = [runner, "render", "--size", f"{w}x{h}", "--out", out]
+    for t in times:
+        cmd += ["--time", f"{t:.3f}"]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    best = None
+    for t in times:
+        frame = np.asarray(Image.open(os.path.join(out, f"intro_egl_{w}x{h}_{t:.3f}.png")).convert("RGB"),
+                           dtype=np.float64)
+        distance = np.abs(frame.reshape(-1, 3).mean(axis=0) - mean).max()
+        if best is None or distance < best[0]:
+            best = (distance, t)
+    print(f"closest headless frame: t={best[1]:.1f} s, mean colour distance {best[0]:.2f} (bound {MEAN_BOUND})")
+    if best[0] > MEAN_BOUND:
+        sys.exit("FAIL: the screenshot does not resemble the headless frames")
 
     # 3. No OpenGL 4.6: message box, exit code 1.
     env33 = dict(env, MESA_GL_VERSION_OVERRIDE="3.3", MESA_GLSL_VERSION_OVERRIDE="330")
