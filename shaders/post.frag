@@ -1,5 +1,7 @@
 #version 460
-// HDR to display: exposure, tone mapping, gamma.
+// HDR to display: exposure, then the ACES filmic tone curve (Narkowicz's 2015 fit of the ACES
+// reference rendering transform), then the sRGB transfer function (IEC 61966-2-1, piecewise:
+// linear below 0.0031308, 1.055 x^(1/2.4) - 0.055 above); the framebuffer stores the result.
 layout(location = 0) in vec2 v_uv;
 layout(binding = 0) uniform sampler2D u_hdr;
 layout(location = 0) uniform float u_exposure;
@@ -7,8 +9,7 @@ layout(location = 0) out vec4 out_color;
 
 void main()
 {
-    vec3 hdr = texture(u_hdr, v_uv).rgb * u_exposure;
-    // Reinhard, then the display's gamma 2.2.
-    vec3 ldr = hdr / (1.0 + hdr);
-    out_color = vec4(pow(ldr, vec3(1.0 / 2.2)), 1.0);
+    vec3 x = texture(u_hdr, v_uv).rgb * u_exposure;
+    x = clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    out_color = vec4(mix(12.92 * x, 1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, x)), 1.0);
 }

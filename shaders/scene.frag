@@ -1,6 +1,7 @@
 #version 460
-// Scene shading. The foundation's first material: Lambert plus a GGX highlight from white point
-// lights with inverse-square falloff; the PBR issue extends it to the full Cook-Torrance + IBL.
+// Scene shading: Cook-Torrance with white point lights (inverse-square falloff, summed per
+// light) plus image based lighting from the room's probe (split sum).
+#include "brdf.glsl"
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
@@ -10,39 +11,76 @@ layout(location = 4) flat in uint v_material;
 
 layout(location = 2) uniform vec3 u_eye;
 layout(location = 3) uniform int u_light_count;
+// IBL scale of the room's (x) and the corridor's (y) probe; 0 while rendering the probes.
+layout(location = 4) uniform vec2 u_ibl;
+layout(location = 5) uniform float u_prefilter_lod; // last mip of the pre-filtered maps
+layout(location = 6) uniform float u_probe_split;   // z where the corridor's probe takes over
 // xyz = position, w = intensity (from the timeline: lights switch on one by one).
 layout(location = 40) uniform vec4 u_lights[16];
-// Per material: albedo.rgb, w = roughness.
-layout(location = 60) uniform vec4 u_materials[8];
+
+// Material layers (Vertex.material): albedo (sRGB), surface (r metalness, g roughness,
+// b height), tangent-space normal * 0.5 + 0.5.
+layout(binding = 0) uniform sampler2DArray u_albedo;
+layout(binding = 1) uniform sampler2DArray u_surface;
+layout(binding = 2) uniform sampler2DArray u_normal;
+layout(binding = 3) uniform samplerCube u_irradiance;
+layout(binding = 4) uniform samplerCube u_prefiltered;
+layout(binding = 5) uniform sampler2D u_brdf_lut;
+layout(binding = 6) uniform samplerCube u_corridor_irradiance;
+layout(binding = 7) uniform samplerCube u_corridor_prefiltered;
 
 layout(location = 0) out vec4 out_color;
 
-const float PI = 3.14159265;
-
 void main()
 {
+    vec3 uvw = vec3(v_uv, float(v_material));
+    vec3 albedo = texture(u_albedo, uvw).rgb;
+    vec2 surface = texture(u_surface, uvw).rg;
+    float metalness = surface.r, roughness = surface.g;
+    // TBN from the stored tangent and a bitangent rebuilt by a cross product.
     vec3 n = normalize(v_normal);
+    vec3 t = normalize(v_tangent - n * dot(n, v_tangent));
+    n = normalize(mat3(t, cross(n, t), n) * (texture(u_normal, uvw).xyz * 2.0 - 1.0));
     vec3 v = normalize(u_eye - v_position);
-    vec4 material = u_materials[v_material];
-    vec3 albedo = material.rgb;
-    float alpha = material.w * material.w;
-    // A checker from the uv, so that motion and texture coordinates read in the frame.
-    vec2 cell = floor(v_uv * 2.0);
-    albedo *= 0.8 + 0.2 * mod(cell.x + cell.y, 2.0);
+    float nv = max(dot(n, v), 1e-4);
+    vec3 f0 = mix(vec3(0.04), albedo, metalness);
+    // alpha = r^2 (kept above zero: a perfect mirror has no finite point-light highlight).
+    float alpha = max(roughness * roughness, 2e-3);
+    float k = (roughness + 1.0) * (roughness + 1.0) / 8.0;
 
-    vec3 color = albedo * 0.02;
+    vec3 color = vec3(0);
     for (int i = 0; i < u_light_count; ++i) {
         vec3 to_light = u_lights[i].xyz - v_position;
         float d2 = dot(to_light, to_light);
         vec3 l = to_light * inversesqrt(d2);
-        vec3 h = normalize(l + v);
-        float nl = max(dot(n, l), 0.0);
-        float nh = max(dot(n, h), 0.0);
-        float a2 = alpha * alpha;
-        float denom = nh * nh * (a2 - 1.0) + 1.0;
-        float ndf = a2 / (PI * denom * denom);
-        vec3 radiance = vec3(u_lights[i].w / d2);
-        color += (albedo / PI + 0.04 * ndf * 0.25) * radiance * nl;
+        float nl = dot(n, l);
+        if (nl > 0.0) {
+            vec3 h = normalize(l + v);
+            vec3 f = fresnel_schlick(max(dot(h, v), 0.0), f0);
+            vec3 specular = ndf_ggx(max(dot(n, h), 0.0), alpha) * geometry_smith(nv, nl, k) * f /
+                            (4.0 * nv * nl);
+            vec3 kd = (1.0 - f) * (1.0 - metalness);
+            color += (kd * albedo / PI + specular) * (u_lights[i].w / d2) * nl;
+        }
     }
+
+    // IBL. kd from Fresnel-Schlick at n.v with the roughness-limited F90 of the split sum;
+    // the table scales and biases F0 (eq. 3.4).
+    vec3 f = f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - nv, 5.0);
+    vec3 kd = (1.0 - f) * (1.0 - metalness);
+    vec2 lut = texture(u_brdf_lut, vec2(nv, roughness)).rg;
+    vec3 r = reflect(-v, n);
+    float lod = roughness * u_prefilter_lod;
+    float w = clamp(v_position.z - u_probe_split + 0.5, 0.0, 1.0); // 1 = corridor probe
+    vec3 irradiance = vec3(0), prefiltered = vec3(0);
+    if (w < 1.0) {
+        irradiance = textureLod(u_irradiance, n, 0.0).rgb * (1.0 - w) * u_ibl.x;
+        prefiltered = textureLod(u_prefiltered, r, lod).rgb * (1.0 - w) * u_ibl.x;
+    }
+    if (w > 0.0) {
+        irradiance += textureLod(u_corridor_irradiance, n, 0.0).rgb * w * u_ibl.y;
+        prefiltered += textureLod(u_corridor_prefiltered, r, lod).rgb * w * u_ibl.y;
+    }
+    color += kd * irradiance * albedo + prefiltered * (f0 * lut.x + lut.y);
     out_color = vec4(color, 1.0);
 }

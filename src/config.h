@@ -45,9 +45,14 @@
 #define BRDF_LUT_SIZE 64          // x = n.v, y = roughness, samples at texel centres
 #define BRDF_LUT_SAMPLES 512
 #define EXPOSURE 1.0f             // scene radiance scale before the tone curve
-// The probe: room centre, 1.2 m up (the robot's chest; the probe sees the room without the
-// robot), lit by the room's lights at their full (end of timeline) intensity.
+// Two probes, one per light group (light transport is linear: a probe lit by one group at
+// full intensity, scaled at run time by that group's current intensity, stays exact for it).
+// Room probe: room centre, 1.2 m up (the robot's chest; probes see the room without the robot),
+// lit by the room's lights. Corridor probe: in the corridor's near part, lit by its lights.
+// Surfaces blend from the room's probe to the corridor's over 1 m around z = PROBE_SPLIT_Z.
 #define PROBE_POINT 0.f, 1.2f, 0.f
+#define CORRIDOR_PROBE_POINT 0.f, 1.2f, 14.f
+#define PROBE_SPLIT_Z 4.f
 
 // ---- content (src/content) ---------------------------------------------------------------
 // Side of every material layer (albedo, surface, normal maps are TEXTURE_SIZE^2 RGBA8 each).

@@ -1,66 +1,124 @@
 #include "core/intro.h"
 #include "config.h"
 #include "animation/story.h"
-#include "content/mesh.h"
+#include "content/content.h"
 #include "gl/gl_util.h"
-#include "render/gpu_mesh.h"
+#include "precompute/ibl.h"
+#include "render/renderer.h"
 #include "shaders.h" // generated from shaders/ at build time
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
 #include <string.h>
 
 namespace {
 
-const int ROOM_LIGHTS = 2;
-const int CORRIDOR_LIGHTS = 8;
-const int LIGHT_COUNT = ROOM_LIGHTS + CORRIDOR_LIGHTS;
-
-enum Material { MAT_FLOOR, MAT_WALL, MAT_CEILING, MAT_PROP, MATERIAL_COUNT };
+// Material scene: a 7 x 7 grid, roughness 0..1 across, metalness 0..1 down.
+const int GRID = 7;
+const int GRID_TEXTURE_SIZE = 4;
 
 struct State {
     SceneId scene;
-    unsigned scene_program, post_program;
-    GpuMesh room;
-    unsigned empty_vertex_array; // core profile draws need a VAO, even with no attributes
+    Materials room_materials, grid_materials;
+    GpuMesh room, robot, grid;
+    glm::vec4 lights[CONTENT_LIGHT_COUNT]; // w = full intensity (end of the timeline)
+    float probe_intensity[2];              // per light group (room, corridor): sum of w
     RenderTarget hdr;
-    glm::vec4 lights[LIGHT_COUNT];
+    intro::Lighting lighting;
     intro::Stats stats;
 };
 State state;
 
-// The room (8 x 3.5 x 8 m around the origin) opening at +z into a corridor 2.5 m wide.
-void build_room(Mesh& mesh)
-{
-    const float W = 4, H = 3.5f, D = 4, CW = 1.25f, CH = 3, CL = 40;
-    const float UV = 2; // metres per texture repeat
-    mesh_add_quad(mesh, {-W, 0, -D}, {0, 0, 2 * D}, {2 * W, 0, 0}, UV, MAT_FLOOR);
-    mesh_add_quad(mesh, {-W, H, -D}, {2 * W, 0, 0}, {0, 0, 2 * D}, UV, MAT_CEILING);
-    mesh_add_quad(mesh, {-W, 0, -D}, {2 * W, 0, 0}, {0, H, 0}, UV, MAT_WALL);      // back
-    mesh_add_quad(mesh, {-W, 0, D}, {0, 0, -2 * D}, {0, H, 0}, UV, MAT_WALL);      // left
-    mesh_add_quad(mesh, {W, 0, -D}, {0, 0, 2 * D}, {0, H, 0}, UV, MAT_WALL);       // right
-    mesh_add_quad(mesh, {W, 0, D}, {CW - W, 0, 0}, {0, H, 0}, UV, MAT_WALL);       // front, right of the opening
-    mesh_add_quad(mesh, {-CW, 0, D}, {CW - W, 0, 0}, {0, H, 0}, UV, MAT_WALL);     // front, left
-    mesh_add_quad(mesh, {CW, CH, D}, {-2 * CW, 0, 0}, {0, H - CH, 0}, UV, MAT_WALL); // lintel
-    // The corridor: floor, ceiling, two walls, the far end.
-    mesh_add_quad(mesh, {-CW, 0, D}, {0, 0, CL}, {2 * CW, 0, 0}, UV, MAT_FLOOR);
-    mesh_add_quad(mesh, {-CW, CH, D}, {2 * CW, 0, 0}, {0, 0, CL}, UV, MAT_CEILING);
-    mesh_add_quad(mesh, {-CW, 0, D + CL}, {0, 0, -CL}, {0, CH, 0}, UV, MAT_WALL);
-    mesh_add_quad(mesh, {CW, 0, D}, {0, 0, CL}, {0, CH, 0}, UV, MAT_WALL);
-    mesh_add_quad(mesh, {CW, 0, D + CL}, {-2 * CW, 0, 0}, {0, CH, 0}, UV, MAT_WALL);
-    // A few crates in the room.
-    mesh_add_box(mesh, {-3.2f, 0, -3.2f}, {-2.2f, 1, -2.2f}, false, 1, MAT_PROP);
-    mesh_add_box(mesh, {2.1f, 0, -3.4f}, {3.3f, 0.8f, -2.4f}, false, 1, MAT_PROP);
-    mesh_add_box(mesh, {-0.5f, 0, -0.5f}, {0.5f, 1.8f, 0.5f}, false, 1, MAT_PROP); // stands in for the robot
-
-    for (int i = 0; i < LIGHT_COUNT; ++i)
-        state.lights[i] = i < ROOM_LIGHTS
-                              ? glm::vec4(i ? 2.5f : -2.5f, 3.f, 0, 0)
-                              : glm::vec4(0, 2.7f, D + 2.5f + 5.f * (i - ROOM_LIGHTS), 0);
-}
-
 bool report(ProgressFn progress, void* user, int stage)
 {
     return !progress || progress(stage, float(stage) / STAGE_COUNT, user);
+}
+
+GpuMesh upload(Mesh& mesh)
+{
+    GpuMesh gpu = gpu_mesh_upload(mesh);
+    state.stats.meshes++;
+    state.stats.triangles += mesh.index_count / 3;
+    mesh_free(mesh);
+    return gpu;
+}
+
+int light_group(int light) { return light < ROOM_LIGHT_COUNT ? 0 : 1; }
+
+// A probe's view of the room: point lights only, those of one group (`user`) at full intensity.
+void draw_probe_view(const glm::mat4& view_projection, glm::vec3 eye, void* user)
+{
+    int group = *(const int*)user;
+    glm::vec4 lights[CONTENT_LIGHT_COUNT];
+    for (int i = 0; i < CONTENT_LIGHT_COUNT; ++i)
+        lights[i] = glm::vec4(glm::vec3(state.lights[i]),
+                              light_group(i) == group ? state.lights[i].w : 0.f);
+    SceneLighting lighting = {lights, CONTENT_LIGHT_COUNT, {0, 0}, {0, 0}, 0, {0, 0}, 0};
+    render_scene_begin(view_projection, eye, state.room_materials, lighting);
+    render_mesh(state.room, 0);
+}
+
+// Reports texture progress per layer: the textures are the longest CPU stage, and Escape must
+// work during precalc (the platform's callback pumps the window's messages).
+bool build_textures(ProgressFn progress, void* user)
+{
+    state.room_materials = materials_create(TEXTURE_SIZE, MATERIAL_COUNT);
+    int bytes = TEXTURE_SIZE * TEXTURE_SIZE * 4;
+    unsigned char* maps = new unsigned char[bytes * 3];
+    for (int layer = 0; layer < MATERIAL_COUNT; ++layer) {
+        content_generate_texture(layer, maps, maps + bytes, maps + 2 * bytes);
+        materials_upload(state.room_materials, layer, maps, maps + bytes, maps + 2 * bytes);
+        if (progress && !progress(STAGE_TEXTURES, float(layer + 1) / (MATERIAL_COUNT * STAGE_COUNT), user))
+            return false;
+    }
+    delete[] maps;
+    materials_finish(state.room_materials);
+    state.stats.textures = MATERIAL_COUNT;
+#if EXTRA_SCENES
+    if (state.scene == SCENE_MATERIALS) {
+        state.grid_materials = materials_create(GRID_TEXTURE_SIZE, GRID * GRID);
+        for (int row = 0; row < GRID; ++row)
+            for (int col = 0; col < GRID; ++col)
+                materials_upload_constant(state.grid_materials, row * GRID + col,
+                                          glm::vec3(0.9f, 0.25f, 0.2f), float(row) / (GRID - 1),
+                                          float(col) / (GRID - 1));
+        materials_finish(state.grid_materials);
+        state.stats.textures += GRID * GRID;
+    }
+#endif
+    return true;
+}
+
+void build_meshes()
+{
+    Mesh mesh;
+    memset(&mesh, 0, sizeof mesh);
+    content_build_room(mesh);
+    state.room = upload(mesh);
+    content_build_robot(mesh);
+    state.robot = upload(mesh);
+#if EXTRA_SCENES
+    if (state.scene == SCENE_MATERIALS) {
+        for (int row = 0; row < GRID; ++row)
+            for (int col = 0; col < GRID; ++col)
+                mesh_add_sphere(mesh, glm::vec3((col - 3) * 1.2f, (3 - row) * 1.2f, -9.f), 0.5f, 24,
+                                48, (unsigned char)(row * GRID + col));
+        state.grid = upload(mesh);
+    }
+#endif
+    glm::vec3 positions[CONTENT_LIGHT_COUNT];
+    content_lights(positions);
+    // Light state of the probes: each sees its own group's lights at their intensity at the end
+    // of the timeline (all on) and no other light. At run time each probe's image based term is
+    // scaled by its group's current total intensity over that one (light transport is linear).
+    StoryFrame story;
+    story_evaluate(story_duration(), story);
+    state.probe_intensity[0] = state.probe_intensity[1] = 0;
+    for (int i = 0; i < CONTENT_LIGHT_COUNT; ++i) {
+        state.lights[i] = glm::vec4(positions[i], story.light_intensity[i]);
+        state.probe_intensity[light_group(i)] += story.light_intensity[i];
+    }
+    state.stats.lights = CONTENT_LIGHT_COUNT;
+    state.stats.joints = JOINT_COUNT;
+    state.stats.keyframes = story_keyframe_count();
 }
 
 }  // namespace
@@ -71,30 +129,38 @@ bool init(SceneId scene, ProgressFn progress, void* user)
 {
     state.scene = scene;
     if (!report(progress, user, STAGE_TEXTURES)) return false;
-    if (!report(progress, user, STAGE_MESHES)) return false;
-    Mesh room;
-    memset(&room, 0, sizeof room);
-    build_room(room);
-    state.room = gpu_mesh_upload(room);
-    state.stats.meshes = 1;
-    state.stats.triangles = room.index_count / 3;
-    state.stats.lights = LIGHT_COUNT;
-    state.stats.joints = JOINT_COUNT;
+    if (!renderer_init() || !ibl_init()) return false;
     state.stats.shader_bytes = int(sizeof shader_scene_vert + sizeof shader_scene_frag +
-                                   sizeof shader_post_vert + sizeof shader_post_frag - 4);
-    mesh_free(room);
-    state.scene_program = gl_program(shader_scene_vert, shader_scene_frag);
-    state.post_program = gl_program(shader_post_vert, shader_post_frag);
-    gl.CreateVertexArrays(1, &state.empty_vertex_array);
-    if (!state.scene_program || !state.post_program) return false;
-    for (int stage = STAGE_PROBE; stage <= STAGE_COUNT; ++stage)
-        if (!report(progress, user, stage)) return false;
-    return true;
+                                   sizeof shader_post_vert + sizeof shader_post_frag +
+                                   sizeof shader_irradiance_comp + sizeof shader_prefilter_comp +
+                                   sizeof shader_brdf_lut_comp - 7);
+    if (!build_textures(progress, user)) return false;
+    if (!report(progress, user, STAGE_MESHES)) return false;
+    build_meshes();
+    if (!report(progress, user, STAGE_PROBE)) return false;
+    Lighting& l = state.lighting;
+    static const int groups[2] = {0, 1};
+    l.probe = gl_cube_map(GL_RGBA16F, PROBE_SIZE, gl_mip_count(PROBE_SIZE));
+    ibl_render_probe(l.probe, PROBE_SIZE, glm::vec3(PROBE_POINT), draw_probe_view, (void*)&groups[0]);
+    l.corridor_probe = gl_cube_map(GL_RGBA16F, PROBE_SIZE, gl_mip_count(PROBE_SIZE));
+    ibl_render_probe(l.corridor_probe, PROBE_SIZE, glm::vec3(CORRIDOR_PROBE_POINT), draw_probe_view,
+                     (void*)&groups[1]);
+    if (!report(progress, user, STAGE_IRRADIANCE)) return false;
+    l.irradiance = ibl_irradiance(l.probe, PROBE_SIZE);
+    l.corridor_irradiance = ibl_irradiance(l.corridor_probe, PROBE_SIZE);
+    if (!report(progress, user, STAGE_PREFILTER)) return false;
+    l.prefiltered = ibl_prefilter(l.probe, PROBE_SIZE);
+    l.corridor_prefiltered = ibl_prefilter(l.corridor_probe, PROBE_SIZE);
+    if (!report(progress, user, STAGE_BRDF_LUT)) return false;
+    l.brdf_lut = ibl_brdf_lut();
+    return report(progress, user, STAGE_COUNT);
 }
 
 float duration() { return story_duration(); }
 
 const Stats& stats() { return state.stats; }
+
+const Lighting& lighting() { return state.lighting; }
 
 Viewport letterbox(const Viewport& outer)
 {
@@ -137,37 +203,45 @@ void frame(float time, const Viewport& viewport)
         if (state.hdr.framebuffer) gl_render_target_free(state.hdr);
         state.hdr = gl_render_target(GL_RGBA16F, box.width, box.height, true);
     }
-
-    StoryFrame story;
-    story_evaluate(time, story);
-    glm::mat4 projection =
-        glm::perspective(story.fov_y, float(box.width) / box.height, 0.05f, 100.f);
-    glm::mat4 view_projection = projection * story.view;
-
     gl.BindFramebuffer(GL_FRAMEBUFFER, state.hdr.framebuffer);
     gl.Viewport(0, 0, box.width, box.height);
     gl.ClearColor(0, 0, 0, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    gl.Enable(GL_DEPTH_TEST);
     gl.Enable(GL_CULL_FACE);
-    gl.UseProgram(state.scene_program);
-    gl.UniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(view_projection));
-    gl.Uniform1i(1, 0);
-    gl.Uniform3fv(2, 1, glm::value_ptr(story.eye));
-    glm::vec4 lights[LIGHT_COUNT];
-    for (int i = 0; i < LIGHT_COUNT; ++i)
-        lights[i] = glm::vec4(glm::vec3(state.lights[i]), story.light_intensity[i]);
-    gl.Uniform1i(3, LIGHT_COUNT);
-    gl.Uniform4fv(40, LIGHT_COUNT, glm::value_ptr(lights[0]));
-    static const float materials[MATERIAL_COUNT][4] = {
-        {0.55f, 0.56f, 0.58f, 0.35f}, // floor
-        {0.60f, 0.28f, 0.18f, 0.85f}, // wall
-        {0.45f, 0.46f, 0.48f, 0.5f},  // ceiling
-        {0.25f, 0.40f, 0.60f, 0.4f},  // props
-    };
-    gl.Uniform4fv(60, MATERIAL_COUNT, materials[0]);
-    gpu_mesh_draw(state.room);
-    gl.Disable(GL_DEPTH_TEST);
+    float aspect = float(box.width) / box.height;
+    const Lighting& l = state.lighting;
+
+#if EXTRA_SCENES
+    if (state.scene == SCENE_MATERIALS) {
+        glm::mat4 projection = glm::perspective(0.95f, aspect, 0.1f, 100.f);
+        render_sky(l.probe, projection); // camera at the origin looking down -z
+        const glm::vec4 lights[2] = {glm::vec4(-4, 4, -4, 30), glm::vec4(4, 4, -4, 30)};
+        SceneLighting lighting = {lights, 2, {l.irradiance, 0}, {l.prefiltered, 0}, l.brdf_lut,
+                                  {1, 0}, 1e9f};
+        render_scene_begin(projection, glm::vec3(0), state.grid_materials, lighting);
+        render_mesh(state.grid, 0);
+    } else
+#endif
+    {
+        StoryFrame story;
+        story_evaluate(time, story);
+        glm::mat4 view_projection = glm::perspective(story.fov_y, aspect, 0.05f, 100.f) * story.view;
+        glm::vec4 lights[CONTENT_LIGHT_COUNT];
+        float on[2] = {0, 0};
+        for (int i = 0; i < CONTENT_LIGHT_COUNT; ++i) {
+            lights[i] = glm::vec4(glm::vec3(state.lights[i]), story.light_intensity[i]);
+            on[light_group(i)] += story.light_intensity[i];
+        }
+        SceneLighting lighting = {lights, CONTENT_LIGHT_COUNT,
+                                  {l.irradiance, l.corridor_irradiance},
+                                  {l.prefiltered, l.corridor_prefiltered}, l.brdf_lut, {0, 0},
+                                  PROBE_SPLIT_Z};
+        for (int g = 0; g < 2; ++g)
+            if (state.probe_intensity[g] > 0) lighting.ibl[g] = on[g] / state.probe_intensity[g];
+        render_scene_begin(view_projection, story.eye, state.room_materials, lighting);
+        render_mesh(state.room, 0);
+        render_mesh(state.robot, story.joints);
+    }
     gl.Disable(GL_CULL_FACE);
 
     // Post: tone map into the caller's framebuffer, black bars around the 16:9 box.
@@ -175,11 +249,7 @@ void frame(float time, const Viewport& viewport)
     gl.Viewport(viewport.x, viewport.y, viewport.width, viewport.height);
     gl.Clear(GL_COLOR_BUFFER_BIT);
     gl.Viewport(box.x, box.y, box.width, box.height);
-    gl.UseProgram(state.post_program);
-    gl.BindTextureUnit(0, state.hdr.color);
-    gl.Uniform1f(0, 1.f);
-    gl.BindVertexArray(state.empty_vertex_array);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    render_post(state.hdr.color, EXPOSURE);
 }
 
 }  // namespace intro

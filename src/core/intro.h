@@ -19,7 +19,8 @@ enum PrecalcStage {
 };
 
 // Called during precalc: at the start of each stage (fraction = share of the whole precalc done
-// so far) and once more with stage == STAGE_COUNT, fraction 1, at the end. Returning false
+// so far), possibly again within a long stage, and once more with stage == STAGE_COUNT,
+// fraction 1, at the end. Returning false
 // aborts the precalc (Escape pressed); init then returns false.
 typedef bool (*ProgressFn)(int stage, float fraction, void* user);
 
@@ -46,6 +47,16 @@ struct Stats {
     int lights, textures, meshes, triangles, joints, keyframes, shader_bytes;
 };
 const Stats& stats();
+
+// The image based lighting textures init built (GL names), for `intro-headless dump` and the
+// tests: the room's probe cube (PROBE_SIZE, RGBA16F, full mip chain), its irradiance cube and
+// pre-filtered cube (PREFILTER_LEVELS mips), the BRDF table (src/precompute/ibl.h has their
+// layouts), and the same three cubes of the corridor's probe (src/config.h, lighting).
+struct Lighting {
+    unsigned probe, irradiance, prefiltered, brdf_lut;
+    unsigned corridor_probe, corridor_irradiance, corridor_prefiltered;
+};
+const Lighting& lighting();
 
 // A progress bar in the bound framebuffer (used by the platform's ProgressFn).
 void draw_loading_bar(float fraction, const Viewport& viewport);

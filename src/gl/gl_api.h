@@ -68,6 +68,7 @@
     X(VertexArrayAttribBinding, PFNGLVERTEXARRAYATTRIBBINDINGPROC)          \
     X(CreateTextures, PFNGLCREATETEXTURESPROC)                              \
     X(TextureStorage2D, PFNGLTEXTURESTORAGE2DPROC)                          \
+    X(TextureStorage3D, PFNGLTEXTURESTORAGE3DPROC)                          \
     X(TextureSubImage2D, PFNGLTEXTURESUBIMAGE2DPROC)                        \
     X(TextureSubImage3D, PFNGLTEXTURESUBIMAGE3DPROC)                        \
     X(TextureParameteri, PFNGLTEXTUREPARAMETERIPROC)                        \

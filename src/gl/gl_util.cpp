@@ -104,3 +104,39 @@ void gl_read_rgb_top_down(int width, int height, unsigned char* rgb)
         }
     }
 }
+
+int gl_mip_count(int size)
+{
+    int levels = 1;
+    while (size >>= 1) ++levels;
+    return levels;
+}
+
+static void set_filtering(unsigned texture, int levels, GLenum wrap)
+{
+    gl.TextureParameteri(texture, GL_TEXTURE_MIN_FILTER,
+                         levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    gl.TextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TextureParameteri(texture, GL_TEXTURE_WRAP_S, wrap);
+    gl.TextureParameteri(texture, GL_TEXTURE_WRAP_T, wrap);
+    gl.TextureParameteri(texture, GL_TEXTURE_WRAP_R, wrap);
+}
+
+unsigned gl_cube_map(GLenum internal_format, int size, int levels)
+{
+    unsigned texture;
+    gl.CreateTextures(GL_TEXTURE_CUBE_MAP, 1, &texture);
+    gl.TextureStorage2D(texture, levels, internal_format, size, size);
+    set_filtering(texture, levels, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+unsigned gl_texture_array(GLenum internal_format, int size, int layers)
+{
+    unsigned texture;
+    int levels = gl_mip_count(size);
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texture);
+    gl.TextureStorage3D(texture, levels, internal_format, size, size, layers);
+    set_filtering(texture, levels, GL_REPEAT);
+    return texture;
+}

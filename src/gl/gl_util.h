@@ -10,6 +10,13 @@ unsigned gl_compute_program(const char* compute);
 // An immutable 2D texture (`levels` mips), linear filtering, clamped or repeating.
 unsigned gl_texture_2d(GLenum internal_format, int width, int height, int levels, bool repeat);
 
+// An immutable cube map (`levels` mips, trilinear, seamless filtering enabled by the caller).
+unsigned gl_cube_map(GLenum internal_format, int size, int levels);
+// An immutable 2D array texture with a full mip chain, repeating, trilinear.
+unsigned gl_texture_array(GLenum internal_format, int size, int layers);
+// Number of mips of a full chain for a `size` texel side.
+int gl_mip_count(int size);
+
 // A framebuffer object with one colour texture (and optionally a depth texture).
 struct RenderTarget {
     unsigned framebuffer, color, depth;

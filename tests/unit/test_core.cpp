@@ -36,6 +36,7 @@ static void* fake_loader(const char* name)
 TEST(GlLoader, AsksForEveryPrefixedNameAndCountsMissing)
 {
     asked.clear();
+    GlApi saved = gl; // GL tests of the same binary use the real table: restore it afterwards
     const char* missing = nullptr;
     int failures = gl_load(fake_loader, &missing);
     EXPECT_EQ(failures, 1);
@@ -45,7 +46,7 @@ TEST(GlLoader, AsksForEveryPrefixedNameAndCountsMissing)
     for (const std::string& name : asked) EXPECT_EQ(name.rfind("gl", 0), 0u) << name;
     EXPECT_EQ(gl.Clear, nullptr);
     EXPECT_NE((void*)gl.Viewport, nullptr);
-    memset(&gl, 0, sizeof gl);
+    gl = saved;
 }
 
 TEST(Mesh, QuadFacesAlongCrossProductWithTangentAlongU)

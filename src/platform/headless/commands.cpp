@@ -1,6 +1,8 @@
 // render, bench and info: the runner's everyday commands.
 #include "platform/headless/image.h"
 #include "platform/headless/runner.h"
+#include "animation/story.h"
+#include "content/content.h"
 #include "gl/gl_util.h"
 #include <algorithm>
 #include <chrono>
@@ -24,6 +26,7 @@ struct StageTimer {
 bool time_stage(int stage, float, void* user)
 {
     StageTimer& timer = *static_cast<StageTimer*>(user);
+    if (stage == timer.current) return true; // progress within a stage
     gl.Finish(); // GL work of the previous stage counts to it, not to the next
     timer.stage_start[stage] = now_seconds();
     timer.current = stage;
@@ -101,12 +104,22 @@ int command_info(int argc, char** argv)
     if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
     if (int code = start_session(options, nullptr, nullptr)) return code;
     const intro::Stats& s = intro::stats();
+    const ContentInfo content = content_info();
     printf("{\"scene\": \"%s\", \"duration\": %.3f, \"lights\": %d, \"textures\": %d, "
            "\"meshes\": %d, \"triangles\": %d, \"joints\": %d, \"keyframes\": %d, "
-           "\"shader_bytes\": %d, \"gl_renderer\": \"%s\"}\n",
+           "\"shader_bytes\": %d, \"animation_bytes\": %d, ",
            options.scene_name.c_str(), intro::duration(), s.lights, s.textures, s.meshes,
-           s.triangles, s.joints, s.keyframes, s.shader_bytes,
-           (const char*)gl.GetString(GL_RENDERER));
+           s.triangles, s.joints, s.keyframes, s.shader_bytes, animation_data_bytes());
+    printf("\"content\": {\"textures\": %d, \"meshes\": %d, \"bodies\": %d, \"triangles\": %d, "
+           "\"joints\": %d, \"lsystem_symbols\": %d, \"generator_bytes\": %d}, ",
+           content.textures, content.meshes, content.bodies, content.triangles, content.joints,
+           content.lsystem_symbols, content.generator_bytes);
+    const StoryBeat* beats = nullptr;
+    int beat_count = story_beats(&beats);
+    printf("\"beats\": [");
+    for (int i = 0; i < beat_count; ++i)
+        printf("%s{\"name\": \"%s\", \"time\": %.3f}", i ? ", " : "", beats[i].name, beats[i].time);
+    printf("], \"gl_renderer\": \"%s\"}\n", (const char*)gl.GetString(GL_RENDERER));
     end_session(options);
     return EXIT_OK;
 }

@@ -16,6 +16,7 @@ const Command commands[] = {
      "render [--backend egl|osmesa] [--scene NAME] --size WxH --time T [--time T ...] --out DIR"},
     {"bench", command_bench, "bench [--backend egl|osmesa] [--scene NAME] --size WxH [--frames N]"},
     {"info", command_info, "info [--backend egl|osmesa] [--scene NAME]"},
+    {"dump", command_dump, "dump brdf-lut|probe|irradiance|prefilter [--backend egl|osmesa] --out FILE.pfm|DIR"},
 };
 
 void print_usage(FILE* to)

@@ -43,3 +43,4 @@ bool ensure_output_dir(const std::string& dir, std::string& error);
 int command_render(int argc, char** argv);
 int command_bench(int argc, char** argv);
 int command_info(int argc, char** argv);
+int command_dump(int argc, char** argv);

@@ -1,0 +1,12 @@
+#version 460
+// Background of the material scene: the environment cube seen through the camera.
+layout(location = 0) in vec2 v_uv;
+layout(binding = 0) uniform samplerCube u_environment;
+layout(location = 1) uniform mat4 u_inverse_view_projection;
+layout(location = 0) out vec4 out_color;
+
+void main()
+{
+    vec4 p = u_inverse_view_projection * vec4(v_uv * 2.0 - 1.0, 1.0, 1.0);
+    out_color = vec4(textureLod(u_environment, p.xyz / p.w, 0.0).rgb, 1.0);
+}
