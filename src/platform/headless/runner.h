@@ -44,3 +44,4 @@ int command_render(int argc, char** argv);
 int command_bench(int argc, char** argv);
 int command_info(int argc, char** argv);
 int command_dump(int argc, char** argv);
+int command_video(int argc, char** argv);

@@ -1,0 +1,366 @@
+#!/usr/bin/env python3
+"""Tests of `intro-headless video` and tools/package (issue 8). Standard library only.
+
+    test_package.py CASE --runner BUILD/intro-headless --source ROOT --work DIR
+
+CASE is one of: capture, bad_args, no_ffmpeg, interrupt, package, package_video.
+Each case works in its own folder under --work and prints what it measured.
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import shutil
+import signal
+import struct
+import subprocess
+import sys
+import time
+
+# The capture must match the headless render of the same instant at least this well. Losses:
+# BT.709 RGB -> YUV 4:2:0 (chroma at half resolution: coloured edges blur; at 320x180 that alone
+# costs the detailed scenes mean abs ~2.3, PSNR ~34.5 dB) and H.264 at CRF 18 (together, on the
+# 80 s timeline's t = 40 s: mean abs 3.5, PSNR 32.2 dB; on the first lit scene: 1.1, 42.1 dB).
+MIN_PSNR_DB = 30.0
+MAX_MEAN_ABS = 6.0   # mean |capture - render| over all RGB samples, 0..255 scale
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL: " + message)
+    return condition
+
+
+def run(command, **kwargs):
+    kwargs.setdefault("stdout", subprocess.PIPE)
+    kwargs.setdefault("stderr", subprocess.PIPE)
+    return subprocess.run(command, text=True, **kwargs)
+
+
+def ffprobe(path):
+    result = run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                  "-show_entries", "stream=nb_read_frames,duration,width,height,pix_fmt,codec_name"
+                  ":format=duration", "-of", "json", path])
+    if result.returncode != 0:
+        raise RuntimeError("ffprobe failed: " + result.stderr)
+    data = json.loads(result.stdout)
+    return data["streams"][0], data["format"]
+
+
+def decode_rgb(path, frame=None):
+    """RGB24 bytes of one frame of `path` (a video, with BT.709 limited range, or an image)."""
+    if frame is None:
+        vf = "format=rgb24"
+    else:
+        vf = "select=eq(n\\,%d),scale=in_color_matrix=bt709:in_range=tv,format=rgb24" % frame
+    result = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-vf", vf, "-frames:v", "1",
+                             "-f", "rawvideo", "-"], stdout=subprocess.PIPE)
+    if result.returncode != 0:
+        raise RuntimeError("ffmpeg could not decode " + path)
+    return result.stdout
+
+
+def compare(a, b):
+    """(mean absolute difference, PSNR in dB) of two equal-sized RGB24 buffers."""
+    if len(a) != len(b) or not a:
+        raise RuntimeError("image sizes differ: %d vs %d bytes" % (len(a), len(b)))
+    total = 0
+    squares = 0
+    for x, y in zip(a, b):
+        d = x - y
+        total += abs(d)
+        squares += d * d
+    mse = squares / len(a)
+    psnr = float("inf") if mse == 0 else 10 * math.log10(255 * 255 / mse)
+    return total / len(a), psnr
+
+
+def render_png(runner, size, t, out_dir):
+    result = run([runner, "render", "--size", size, "--time", "%.6f" % t, "--out", out_dir])
+    if result.returncode != 0:
+        raise RuntimeError("render failed: " + result.stderr)
+    return result.stdout.strip().splitlines()[-1]
+
+
+def leftovers(folder):
+    return sorted(glob.glob(os.path.join(folder, "*.part")))
+
+
+# ---- cases --------------------------------------------------------------------------------------
+
+def stdev(data):
+    mean = sum(data) / len(data)
+    return math.sqrt(sum((x - mean) ** 2 for x in data) / len(data))
+
+
+def pick_middle(args, work):
+    """An instant with detail for the capture's middle frame (a black one would prove little)."""
+    info = run([args.runner, "info"])
+    duration = json.loads(info.stdout)["duration"]
+    best = None
+    for share in (0.5, 0.25, 0.75, 0.1, 0.9):
+        t = round(min(max(duration * share, 1.0), duration - 1.0) * 30) / 30
+        detail = stdev(decode_rgb(render_png(args.runner, "160x90", t, os.path.join(work, "scan"))))
+        print("  candidate t = %.3f: stdev %.1f" % (t, detail))
+        if best is None or detail > best[1]:
+            best = (t, detail)
+        if detail > 20:
+            break
+    if best[1] == 0:
+        print("  note: every candidate renders flat; the comparison below is weak")
+    return best[0]
+
+
+def case_capture(args, work):
+    """2 s at 320x180, 30 fps: 60 frames, 2.0 s, the middle frame matches the render of its instant."""
+    middle = pick_middle(args, work)
+    start = middle - 1.0
+    out = os.path.join(work, "capture.mp4")
+    result = run([args.runner, "video", "--size", "320x180", "--fps", "30", "--from", "%.6f" % start,
+                  "--to", "%.6f" % (start + 2.0), "--out", out])
+    if not check(result.returncode == 0, "capture exit %d: %s" % (result.returncode, result.stderr)):
+        return
+    check("frame 60/60" in result.stderr, "no final progress line in stderr: %r" % result.stderr)
+    check(not leftovers(work), "temporary files left: %s" % leftovers(work))
+    stream, fmt = ffprobe(out)
+    print("ffprobe:", stream, fmt)
+    check(stream["codec_name"] == "h264", "codec %s, want h264" % stream["codec_name"])
+    check(stream["pix_fmt"] == "yuv420p", "pix_fmt %s, want yuv420p" % stream["pix_fmt"])
+    check((stream["width"], stream["height"]) == (320, 180), "size %sx%s" % (stream["width"], stream["height"]))
+    check(int(stream["nb_read_frames"]) == 60, "%s frames, want 60" % stream["nb_read_frames"])
+    check(abs(float(fmt["duration"]) - 2.0) < 1e-3, "duration %s s, want 2.0" % fmt["duration"])
+
+    # Frame 30 shows start + 30 / 30 = the middle instant.
+    captured = decode_rgb(out, 30)
+    renders = {}
+    for t in (middle - 1 / 30, middle, middle + 1 / 30):
+        renders[t] = decode_rgb(render_png(args.runner, "320x180", t, os.path.join(work, "ref")))
+    mean_abs, psnr = compare(captured, renders[middle])
+    print("middle frame vs render(%.4f): mean abs %.3f, PSNR %.2f dB (bounds: mean abs <= %.1f, "
+          "PSNR >= %.1f dB)" % (middle, mean_abs, psnr, MAX_MEAN_ABS, MIN_PSNR_DB))
+    # For diagnosis: what 4:2:0 alone costs this image (lossless H.264 of the render).
+    png = render_png(args.runner, "320x180", middle, os.path.join(work, "ref"))
+    floor = os.path.join(work, "subsampling-only.mp4")
+    subprocess.run(["ffmpeg", "-v", "error", "-y", "-i", png, "-vf",
+                    "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p", "-c:v", "libx264",
+                    "-qp", "0", "-colorspace", "bt709", "-color_range", "tv", floor], check=True)
+    floor_abs, floor_psnr = compare(decode_rgb(floor, 0), renders[middle])
+    print("  4:2:0 alone (lossless H.264): mean abs %.3f, PSNR %.2f dB" % (floor_abs, floor_psnr))
+    check(psnr >= MIN_PSNR_DB, "PSNR %.2f dB < %.1f dB" % (psnr, MIN_PSNR_DB))
+    check(mean_abs <= MAX_MEAN_ABS, "mean abs difference %.3f > %.1f" % (mean_abs, MAX_MEAN_ABS))
+    # Timing: where the neighbouring instants look different from the middle by more than the
+    # encoding error, the capture must be closest to the middle (no off-by-one frame time).
+    for t in (middle - 1 / 30, middle + 1 / 30):
+        _, neighbour_psnr = compare(captured, renders[t])
+        _, motion_psnr = compare(renders[middle], renders[t])
+        print("  vs render(%.4f): PSNR %.2f dB (middle render vs it: %.2f dB)" % (t, neighbour_psnr, motion_psnr))
+        if motion_psnr < psnr - 3:
+            check(neighbour_psnr < psnr, "frame 30 matches t=%.4f better than t=%.4f" % (t, middle))
+
+
+def case_bad_args(args, work):
+    """Bad command lines: a message on stderr, exit 2, nothing written."""
+    blocker = os.path.join(work, "a-file")
+    open(blocker, "w").close()
+    good = ["--size", "320x180", "--fps", "30", "--from", "0", "--to", "1"]
+    out = os.path.join(work, "x.mp4")
+    cases = {
+        "fps 0": ["--size", "320x180", "--fps", "0", "--out", out],
+        "from > to": ["--size", "320x180", "--fps", "30", "--from", "1.5", "--to", "0.5", "--out", out],
+        "folder missing": good + ["--out", os.path.join(work, "no-such-folder", "x.mp4")],
+        "parent is a file": good + ["--out", os.path.join(blocker, "x.mp4")],
+        "out is a folder": good + ["--out", work],
+        "missing --out": good,
+        "missing --size": ["--fps", "30", "--out", out],
+        "missing --fps": ["--size", "320x180", "--out", out],
+        "odd size": ["--size", "321x180", "--fps", "30", "--out", out],
+        "negative fps": ["--size", "320x180", "--fps", "-5", "--out", out],
+        "unknown option": good + ["--out", out, "--frames", "3"],
+    }
+    if os.geteuid() != 0:  # root writes into read-only folders anyway
+        locked = os.path.join(work, "locked")
+        os.makedirs(locked, exist_ok=True)
+        os.chmod(locked, 0o555)
+        cases["read-only folder"] = good + ["--out", os.path.join(locked, "x.mp4")]
+    for name, options in cases.items():
+        result = run([args.runner, "video"] + options)
+        message = result.stderr.strip()
+        print("%-18s exit %d: %s" % (name, result.returncode, message))
+        check(result.returncode == 2, "%s: exit %d, want 2" % (name, result.returncode))
+        check(message.startswith("intro-headless:"), "%s: no message on stderr" % name)
+    check(not os.path.exists(out), "a bad command line wrote %s" % out)
+    check(not leftovers(work), "temporary files left: %s" % leftovers(work))
+
+
+def case_no_ffmpeg(args, work):
+    """PATH without ffmpeg: exit 3 and how to install it; no file or temp file left."""
+    empty = os.path.join(work, "empty-bin")
+    os.makedirs(empty, exist_ok=True)
+    out = os.path.join(work, "x.mp4")
+    result = run([args.runner, "video", "--size", "320x180", "--fps", "30", "--to", "1", "--out", out],
+                 env=dict(os.environ, PATH=empty))
+    print("exit %d: %s" % (result.returncode, result.stderr.strip()))
+    check(result.returncode == 3, "exit %d, want 3" % result.returncode)
+    check("apt-get install ffmpeg" in result.stderr, "no install hint in %r" % result.stderr)
+    check(not os.path.exists(out), "%s exists" % out)
+    check(not leftovers(work), "temporary files left: %s" % leftovers(work))
+
+    # An ffmpeg that fails at once: exit 1, and again nothing left behind.
+    broken = os.path.join(work, "broken-bin")
+    os.makedirs(broken, exist_ok=True)
+    with open(os.path.join(broken, "ffmpeg"), "w") as f:
+        f.write("#!/bin/sh\necho 'broken ffmpeg' >&2\nexit 1\n")
+    os.chmod(os.path.join(broken, "ffmpeg"), 0o755)
+    result = run([args.runner, "video", "--size", "320x180", "--fps", "30", "--to", "1", "--out", out],
+                 env=dict(os.environ, PATH=broken + ":" + os.environ.get("PATH", "")))
+    print("failing ffmpeg: exit %d: %s" % (result.returncode, result.stderr.strip().splitlines()[-1:]))
+    check(result.returncode == 1, "failing ffmpeg: exit %d, want 1" % result.returncode)
+    check(not os.path.exists(out), "%s exists after ffmpeg failed" % out)
+    check(not leftovers(work), "temporary files left: %s" % leftovers(work))
+
+
+def ffmpeg_writing(path_prefix):
+    """Pids of processes whose command line names a file starting with `path_prefix`."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/cmdline" % entry, "rb") as f:
+                argv = f.read().split(b"\0")
+        except OSError:
+            continue
+        if any(a.startswith(path_prefix.encode()) and a.endswith(b".part") for a in argv):
+            pids.append(int(entry))
+    return pids
+
+
+def case_interrupt(args, work):
+    """SIGINT / SIGTERM during a capture: no file under the final name, no temp file, no ffmpeg."""
+    # (signal, to the whole process group as a terminal's Ctrl-C does, or to the runner only)
+    for sig, group in ((signal.SIGINT, False), (signal.SIGTERM, False), (signal.SIGINT, True)):
+        label = "%s%s" % (signal.Signals(sig).name, " to the process group" if group else "")
+        out = os.path.join(work, "interrupted-%d-%d.mp4" % (sig, group))
+        log = open(os.path.join(work, "stderr-%d-%d.txt" % (sig, group)), "w+")
+        # A long capture (the whole timeline at 1280x720, 60 fps) that is stopped early.
+        process = subprocess.Popen([args.runner, "video", "--size", "1280x720", "--fps", "60",
+                                    "--out", out], stdout=subprocess.DEVNULL, stderr=log,
+                                   start_new_session=True)
+        deadline = time.time() + 60
+        frames = 0
+        while time.time() < deadline and process.poll() is None:
+            log.seek(0)
+            text = log.read()
+            marks = [line for line in text.replace("\r", "\n").splitlines() if "video: frame " in line]
+            if marks:
+                frames = int(marks[-1].split("video: frame ")[1].split("/")[0])
+                if frames >= 2:
+                    break
+            time.sleep(0.05)
+        temps = leftovers(work)
+        check(process.poll() is None, "capture ended before the signal (exit %s)" % process.poll())
+        check(len(temps) == 1, "want one temporary file while capturing, found %s" % temps)
+        if group:
+            os.killpg(process.pid, sig)
+        else:
+            process.send_signal(sig)
+        code = process.wait(timeout=30)
+        log.seek(0)
+        tail = log.read().replace("\r", "\n").strip().splitlines()[-1:]
+        print("%s after %d frames: exit %d, %s" % (label, frames, code, tail))
+        check(code == 128 + sig, "exit %d, want %d" % (code, 128 + sig))
+        check(not os.path.exists(out), "%s exists after the signal" % out)
+        check(not leftovers(work), "temporary files left: %s" % leftovers(work))
+        time.sleep(0.2)
+        check(not ffmpeg_writing(out), "ffmpeg still running: %s" % ffmpeg_writing(out))
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        raise RuntimeError(path + " is not a PNG")
+    return struct.unpack(">II", head[16:24])
+
+
+def check_package(args, work, video):
+    import re
+    import zipfile
+    build = os.path.dirname(os.path.abspath(args.runner))
+    out = os.path.join(work, "compo")
+    command = [os.path.join(args.source, "tools", "package"), "--build", build, "--out", out,
+               "--name", "test"]
+    if video:
+        command += ["--video", "--video-to", "0.25"]
+    result = run(command)
+    print(result.stderr.strip())
+    if not check(result.returncode == 0, "tools/package exit %d" % result.returncode):
+        return
+    zip_path = os.path.join(work, "test.zip")
+    check(result.stdout.strip() == zip_path, "printed %r, want %s" % (result.stdout.strip(), zip_path))
+    want = ["test.exe", "test-unpacked.exe", "test.nfo", "test.png"] + (["test-1080p60.mp4"] if video else [])
+    check(sorted(os.listdir(out)) == sorted(want), "package holds %s, want %s" % (sorted(os.listdir(out)), sorted(want)))
+    for name, source in (("test.exe", "intro.exe"), ("test-unpacked.exe", "intro-unpacked.exe")):
+        with open(os.path.join(out, name), "rb") as a, open(os.path.join(build, source), "rb") as b:
+            check(a.read() == b.read(), "%s differs from build/%s" % (name, source))
+    exe_size = os.path.getsize(os.path.join(out, "test.exe"))
+    nfo = open(os.path.join(out, "test.nfo"), "rb").read().decode("ascii")
+    sizes = re.findall(r"test\.exe is (\d+) bytes", nfo)
+    check(sizes == [str(exe_size)], ".nfo states %s bytes, the exe has %d" % (sizes, exe_size))
+    for needle in ("Windows 10", "OpenGL 4.6", "/w", "1280x720", "letterboxed", "16:9",
+                   "desktop resolution", "test-unpacked.exe", "ntivirus", "PARTY"):
+        check(needle in nfo, ".nfo does not mention %r" % needle)
+    check(png_size(os.path.join(out, "test.png")) == (1920, 1080), "screenshot is not 1920x1080")
+    if video:
+        stream, _ = ffprobe(os.path.join(out, "test-1080p60.mp4"))
+        check((stream["width"], stream["height"]) == (1920, 1080), "video is not 1920x1080")
+        check(int(stream["nb_read_frames"]) == 15, "video has %s frames, want 15" % stream["nb_read_frames"])
+    with zipfile.ZipFile(zip_path) as z:
+        check(sorted(z.namelist()) == sorted(want), "zip holds %s" % z.namelist())
+        for name in z.namelist():
+            with open(os.path.join(out, name), "rb") as f:
+                check(z.read(name) == f.read(), "%s in the zip differs from the folder" % name)
+
+
+def case_package(args, work):
+    check_package(args, work, False)
+    missing = run([os.path.join(args.source, "tools", "package"), "--build", os.path.join(work, "nope")])
+    print("no build folder: exit %d: %s" % (missing.returncode, missing.stderr.strip()))
+    check(missing.returncode == 2 and "tools/build" in missing.stderr, "no build: want exit 2 naming tools/build")
+
+
+def case_package_video(args, work):
+    check_package(args, work, True)
+
+
+CASES = {"capture": case_capture, "bad_args": case_bad_args, "no_ffmpeg": case_no_ffmpeg,
+         "interrupt": case_interrupt, "package": case_package, "package_video": case_package_video}
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("case", choices=sorted(CASES))
+    parser.add_argument("--runner", required=True)
+    parser.add_argument("--source", required=True)
+    parser.add_argument("--work", required=True)
+    args = parser.parse_args()
+    work = os.path.join(os.path.abspath(args.work), args.case)
+    if os.path.isdir(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    try:
+        CASES[args.case](args, work)
+    except Exception as error:  # a crash is a failure with its reason
+        check(False, "%s: %s" % (type(error).__name__, error))
+    if failures:
+        print("%d check(s) failed" % len(failures))
+        sys.exit(1)
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()
