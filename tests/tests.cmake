@@ -36,7 +36,7 @@ set_tests_properties(wine_cleanup PROPERTIES FIXTURES_CLEANUP wine)
 add_test(NAME wine_end_to_end COMMAND ${HOST_PYTHON} ${T}/wine/wine_e2e.py ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/intro.exe)
 add_test(NAME wine_pixels COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py ${CMAKE_BINARY_DIR}
-    ${CMAKE_BINARY_DIR}/intro-test.exe 2.000 640x360 8.000 640x360)
+    ${CMAKE_BINARY_DIR}/intro-test.exe 14.000 640x360 46.000 640x360)
 set(WINE_TESTS wine_end_to_end wine_pixels)
 set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 600)
 
