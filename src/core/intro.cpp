@@ -121,6 +121,25 @@ void build_meshes()
     state.stats.keyframes = story_keyframe_count();
 }
 
+#if EXTRA_SCENES
+// SCENE_ROBOT: the generators' output seen from fixed cameras, independent of the story.
+void content_view(float time, StoryFrame& story)
+{
+    static const float cameras[3][6] = {
+        // eye xyz, target xyz
+        {0.f, 1.3f, 3.2f, 0.f, 1.0f, 0.f},     // front: the robot faces +z
+        {3.0f, 1.2f, 0.4f, 0.f, 1.0f, 0.f},    // side
+        {-2.2f, 0.9f, 1.0f, -3.9f, 0.15f, 1.6f}, // close-up: tread plate meeting the brick wall
+    };
+    const float* c = cameras[time < 1 ? 0 : time < 2 ? 1 : 2];
+    story.eye = glm::vec3(c[0], c[1], c[2]);
+    story.view = glm::lookAt(story.eye, glm::vec3(c[3], c[4], c[5]), glm::vec3(0, 1, 0));
+    story.fov_y = 0.9f;
+    for (int i = 0; i < CONTENT_LIGHT_COUNT; ++i) story.light_intensity[i] = state.lights[i].w;
+    for (int j = 0; j < JOINT_COUNT; ++j) story.joints[j] = glm::mat4(1); // bind pose
+}
+#endif
+
 }  // namespace
 
 namespace intro {
@@ -225,6 +244,9 @@ void frame(float time, const Viewport& viewport)
     {
         StoryFrame story;
         story_evaluate(time, story);
+#if EXTRA_SCENES
+        if (state.scene == SCENE_ROBOT) content_view(time, story);
+#endif
         glm::mat4 view_projection = glm::perspective(story.fov_y, aspect, 0.05f, 100.f) * story.view;
         glm::vec4 lights[CONTENT_LIGHT_COUNT];
         float on[2] = {0, 0};

@@ -27,6 +27,8 @@ typedef bool (*ProgressFn)(int stage, float fraction, void* user);
 enum SceneId {
     SCENE_INTRO = 0,     // the intro's timeline
     SCENE_MATERIALS = 1, // roughness x metalness sphere grid (thesis fig. 2.16)
+    SCENE_ROBOT = 2,     // the content on its own: robot in bind pose, all lights on, fixed
+                         // cameras by instant: [0,1) front, [1,2) side, [2,..) floor and wall
     SCENE_COUNT
 };
 

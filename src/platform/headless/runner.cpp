@@ -14,7 +14,8 @@ struct SceneName {
     const char* name;
     SceneId id;
 };
-const SceneName scene_names[] = {{"intro", SCENE_INTRO}, {"materials", SCENE_MATERIALS}};
+const SceneName scene_names[] = {
+    {"intro", SCENE_INTRO}, {"materials", SCENE_MATERIALS}, {"robot", SCENE_ROBOT}};
 
 bool parse_float(const char* text, float& value)
 {
@@ -84,7 +85,7 @@ bool parse_options(int argc, char** argv, int first, const char* allowed, Option
                     options.scene_name = s.name;
                     found = true;
                 }
-            if (!found) return usage_error(std::string("unknown scene '") + value + "' (intro, materials)"), false;
+            if (!found) return usage_error(std::string("unknown scene '") + value + "' (intro, materials, robot)"), false;
         } else if (option == "--size") {
             if (!parse_size(value, options.width, options.height))
                 return usage_error(std::string("bad size '") + value + "': want WxH, each 1..8192"), false;
