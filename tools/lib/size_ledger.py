@@ -14,28 +14,16 @@ import sys
 
 import pefile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from shader_sources import resolve_includes, stage_files  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LEDGER = os.path.join(ROOT, "tests", "size-ledger.txt")
-STAGES = (".vert", ".frag", ".comp", ".geom", ".tesc", ".tese")
 
 
 def lzma_raw(data):
     return len(lzma.compress(data, format=lzma.FORMAT_RAW,
                              filters=[{"id": lzma.FILTER_LZMA1, "preset": 9 | lzma.PRESET_EXTREME}]))
-
-
-def resolve(path, seen):
-    out = []
-    for line in open(path):
-        m = re.match(r'\s*#\s*include\s+"([^"]+)"', line)
-        if m:
-            target = os.path.join(os.path.dirname(path), m.group(1))
-            if target not in seen:
-                seen.add(target)
-                out.append(resolve(target, seen))
-            continue
-        out.append(line)
-    return "".join(out)
 
 
 def header_strings(path):
@@ -44,7 +32,7 @@ def header_strings(path):
     found = {}
     for m in re.finditer(r'static const char (\w+)\[\]\s*=\s*((?:"(?:[^"\\]|\\.)*"\s*)+);', text):
         pieces = re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(2))
-        raw = "".join(pieces)
+        raw = "".join(pieces).replace("\\?", "?")  # \? guards trigraphs in C; Python has no such escape
         found[m.group(1)] = raw.encode().decode("unicode_escape").encode("latin-1")
     return found
 
@@ -68,11 +56,10 @@ def measure(build):
     shaders = header_strings(header) if os.path.exists(header) else {}
     total_raw = total_embedded = 0
     all_text = b""
-    for path in sorted(os.listdir(os.path.join(ROOT, "shaders"))):
-        if not path.endswith(STAGES):
-            continue
+    for full in stage_files(os.path.join(ROOT, "shaders")):
+        path = os.path.basename(full)
         name = "shader_" + re.sub(r"[.\-]", "_", path)
-        raw = len(resolve(os.path.join(ROOT, "shaders", path), set()).encode())
+        raw = len(resolve_includes(full).encode())
         embedded = shaders.get(name, b"")
         total_raw += raw
         total_embedded += len(embedded)
