@@ -12,6 +12,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 find_program(PYTHON3 python3 REQUIRED)
+# Host-side test scripts run on Debian's python3: numpy, PIL and pefile come from its packages.
+set(HOST_PYTHON /usr/bin/python3)
 
 # ---- sources, by stage of the data's way ------------------------------------------------------
 # The core: no platform header anywhere in these folders.
@@ -146,16 +148,17 @@ ExternalProject_Add(win32
                -DPYTHON3=${PYTHON3}
     BUILD_ALWAYS TRUE
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe)
+    BUILD_BYPRODUCTS ${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe
+                     ${CMAKE_BINARY_DIR}/intro-unpacked.map ${CMAKE_BINARY_DIR}/intro-test-unpacked.map)
 
-# ---- the final exes: packed (tools/pack) or, until the packer exists, the linked ones --------
-set(INTRO_UNPACKED ${CMAKE_BINARY_DIR}/intro-unpacked.exe)
-set(INTRO_TEST_UNPACKED ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe)
-add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/intro.exe ${CMAKE_BINARY_DIR}/intro-test.exe
-    COMMAND ${CMAKE_COMMAND} -E copy ${INTRO_UNPACKED} ${CMAKE_BINARY_DIR}/intro.exe
-    COMMAND ${CMAKE_COMMAND} -E copy ${INTRO_TEST_UNPACKED} ${CMAKE_BINARY_DIR}/intro-test.exe
-    DEPENDS win32 ${INTRO_UNPACKED} ${INTRO_TEST_UNPACKED})
-add_custom_target(final-exes ALL DEPENDS ${CMAKE_BINARY_DIR}/intro.exe ${CMAKE_BINARY_DIR}/intro-test.exe)
+# ---- the final exes: packed by our own packer (tools/pack) --------------------------------------
+# build/intro.exe and build/intro-test.exe are the packed ones; the linked ones stay beside them
+# as *-unpacked.exe (the compo package's fallback: antivirus tools flag packed intros).
+include(${CMAKE_SOURCE_DIR}/tools/pack/pack.cmake)
+intro_pack(${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro.exe
+           ${CMAKE_BINARY_DIR}/intro-unpacked.map DEPENDS win32)
+intro_pack(${CMAKE_BINARY_DIR}/intro-test-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test.exe
+           ${CMAKE_BINARY_DIR}/intro-test-unpacked.map DEPENDS win32)
 
 # ---- tests beyond the unit tests ----------------------------------------------------------------
 include(${CMAKE_SOURCE_DIR}/tests/tests.cmake)

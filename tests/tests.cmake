@@ -1,6 +1,5 @@
 # Test registration beyond the unit tests (included from CMakeLists.txt, native build only).
 # Python test scripts use Debian's python3 (numpy, PIL and pefile come from Debian packages).
-set(HOST_PYTHON /usr/bin/python3)
 set(RUNNER ${CMAKE_BINARY_DIR}/intro-headless)
 set(T ${CMAKE_SOURCE_DIR}/tests)
 
@@ -8,6 +7,9 @@ set(T ${CMAKE_SOURCE_DIR}/tests)
 add_test(NAME shaders_compile COMMAND ${HOST_PYTHON} ${T}/shaders/compile_all.py ${CMAKE_SOURCE_DIR}/shaders)
 add_test(NAME exe_pe_checks COMMAND ${HOST_PYTHON} ${T}/exe/pe_checks.py
     ${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe)
+# The packed exes: pefile without warnings, and build/intro.exe within 65,536 bytes.
+add_test(NAME exe_packed_checks COMMAND ${HOST_PYTHON} ${T}/exe/packed_checks.py
+    ${CMAKE_BINARY_DIR}/intro.exe ${CMAKE_BINARY_DIR}/intro-test.exe)
 
 # ---- the runner's command line --------------------------------------------------------------------
 add_test(NAME runner_cli COMMAND ${HOST_PYTHON} ${T}/runner/cli_test.py ${RUNNER})
@@ -37,11 +39,14 @@ add_test(NAME wine_end_to_end COMMAND ${HOST_PYTHON} ${T}/wine/wine_e2e.py ${CMA
     ${CMAKE_BINARY_DIR}/intro.exe)
 add_test(NAME wine_pixels COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/intro-test.exe 14.000 640x360 46.000 640x360)
-set(WINE_TESTS wine_end_to_end wine_pixels)
+add_test(NAME wine_packed_captures_identical COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py --identical
+    ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/intro-test.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe
+    14.000 640x360 46.000 640x360)
+set(WINE_TESTS wine_end_to_end wine_pixels wine_packed_captures_identical)
 set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 600)
 
 # ---- fragments of the other tools' tests ----------------------------------------------------------
-foreach(fragment glslmin/glslmin.cmake pack/pack_tests.cmake package/package.cmake pbr/pbr.cmake)
+foreach(fragment glslmin/glslmin.cmake package/package.cmake pbr/pbr.cmake)
     if(EXISTS ${T}/${fragment})
         include(${T}/${fragment})
     endif()

@@ -5,12 +5,15 @@ change). `size_ledger.py BUILD --update` rewrites the committed ledger: commit i
 change that moved the bytes.
 
 Shader figures: raw = source with includes resolved; embedded = the text the ship exe carries
-(minified when the minifier runs); compressed = xz -9e raw LZMA1 of the embedded text, a
-stand-in for the packer's model (and the packer's own figure where its report exists)."""
+(minified); compressed = xz -9e raw LZMA1 of the embedded text; packed = the packer's own model
+on the same text (`pack --model-only`, data bytes without its few bytes of model config).
+Exe figures: sections of the unpacked exe, and the packer report's parts of build/intro.exe."""
 import lzma
 import os
 import re
+import subprocess
 import sys
+import tempfile
 
 import pefile
 
@@ -37,6 +40,24 @@ def header_strings(path):
     return found
 
 
+def packed_size(pack, data):
+    """Bytes of `data` under the packer's model, or None without a packer."""
+    if not os.path.exists(pack):
+        return None
+    with tempfile.NamedTemporaryFile(suffix=".bin") as f:
+        f.write(data)
+        f.flush()
+        out = subprocess.run([pack, "--model-only", f.name], stdout=subprocess.PIPE, text=True, check=True).stdout
+    return int(re.search(r"compressed (\d+) bytes", out).group(1))
+
+
+REPORT_PARTS = {  # pack report line prefix -> ledger key
+    "headers (file)": "pack.headers", "stub stage 1": "pack.stub_stage1", "stub stage 2": "pack.stub_stage2",
+    "kernel32 import table": "pack.import_table", "code (compressed)": "pack.code",
+    "data (compressed)": "pack.data", "import names": "pack.import_names",
+}
+
+
 def measure(build):
     entries = []  # (key, value)
     exe = os.path.join(build, "intro.exe")
@@ -52,13 +73,28 @@ def measure(build):
         entries.append((f"exe.section.{kind}", size))
     with open(unpacked, "rb") as f:
         entries.append(("exe.unpacked_lzma_bytes", lzma_raw(f.read())))
+    report = os.path.join(build, "intro.exe.report.txt")
+    if os.path.exists(report):
+        for line in open(report):
+            for prefix, key in REPORT_PARTS.items():
+                if line.startswith(prefix):
+                    value = re.findall(r"\s(\d+(?:\.\d+)?)", line[len(prefix):])[0]  # first figure
+                    entries.append((key, round(float(value))))
+    pack = os.path.join(build, "pack")
     header = os.path.join(build, "win32", "gen-intro-unpacked", "shaders.h")
     shaders = header_strings(header) if os.path.exists(header) else {}
+    map_file = os.path.join(build, "intro-unpacked.map")
+    kept = open(map_file).read() if os.path.exists(map_file) else ""
     total_raw = total_embedded = 0
     all_text = b""
     for full in stage_files(os.path.join(ROOT, "shaders")):
         path = os.path.basename(full)
         name = "shader_" + re.sub(r"[.\-]", "_", path)
+        # -fdata-sections gives each string its own .rdata$ section; the map lists those the
+        # linker kept. Shaders of the extra scenes (EXTRA_SCENES) are not in the ship exe.
+        if kept and not re.search(r"\.rdata\$_ZL\d+" + name + r"\b", kept):
+            entries.append((f"shader.{path}.not_in_ship_exe", 1))
+            continue
         raw = len(resolve_includes(full).encode())
         embedded = shaders.get(name, b"")
         total_raw += raw
@@ -67,9 +103,15 @@ def measure(build):
         entries.append((f"shader.{path}.raw", raw))
         entries.append((f"shader.{path}.embedded", len(embedded)))
         entries.append((f"shader.{path}.compressed", lzma_raw(embedded) if embedded else 0))
+        packed = packed_size(pack, embedded) if embedded else 0
+        if packed is not None:
+            entries.append((f"shader.{path}.packed", packed))
     entries.append(("shaders.raw", total_raw))
     entries.append(("shaders.embedded", total_embedded))
     entries.append(("shaders.compressed_together", lzma_raw(all_text) if all_text else 0))
+    packed = packed_size(pack, all_text) if all_text else None
+    if packed is not None:
+        entries.append(("shaders.packed_together", packed))
     return entries
 
 

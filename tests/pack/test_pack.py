@@ -1,0 +1,336 @@
+"""Tests of build/pack: --model-only round trips, refusal of bad inputs, and
+packed fixtures that must behave like the unpacked ones under 32-bit Wine and
+pass pefile without warnings.
+
+Environment: PACK_BIN (default build/pack), PACK_FIXTURES (default
+build/pack_fixtures, holding fixture.exe/.map and fixture_big.exe/.map).
+"""
+import os
+import random
+import re
+import shutil
+import struct
+import subprocess
+import tempfile
+import unittest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+PACK = os.environ.get("PACK_BIN", os.path.join(ROOT, "build", "pack"))
+FIXTURES = os.environ.get("PACK_FIXTURES", os.path.join(ROOT, "build", "pack_fixtures"))
+FIXTURE_NAMES = ["fixture", "fixture_big"]
+
+
+def run_pack(*args, timeout=300):
+    return subprocess.run([PACK, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def fixture(name, ext=".exe"):
+    return os.path.join(FIXTURES, name + ext)
+
+
+def synth_x86(n, seed):
+    """Every call/jump form: E8/E9/0F8x rel32 (in and out of the image),
+    rel8 jumps, indirect calls, and a truncated operand at the end."""
+    rng = random.Random(seed)
+    b = bytearray()
+    while len(b) + 8 < n:
+        k = rng.randrange(9)
+        if k in (0, 1, 2):
+            op = [b"\xe8", b"\xe9", bytes([0x0F, 0x80 + rng.randrange(16)])][k]
+            b += op
+            target = rng.randrange(n + 64) if rng.random() < 0.8 else rng.getrandbits(32)
+            b += struct.pack("<I", (target - (len(b) + 4)) & 0xFFFFFFFF)
+        elif k == 3:
+            b += bytes([0x70 + rng.randrange(16), rng.randrange(256)])
+        elif k == 4:
+            b += bytes([0xEB, rng.randrange(256)])
+        elif k == 5:
+            b += b"\xff\x15" + struct.pack("<I", 0x402000 + 4 * rng.randrange(64))
+        elif k == 6:
+            b += bytes([0xFF, 0xD0 + rng.randrange(8)])
+        elif k == 7:
+            b += b"\x55\x89\xe5\x83\xec" + bytes([4 * rng.randrange(16)])
+        else:
+            b += b"\xc9\xc3"
+    b += b"\xe8\x01\x02"
+    return bytes(b)
+
+
+class ModelOnly(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-model-")
+        rng = random.Random(42)
+        text = "".join(f"vec3 light{i % 17} = normalize(pos - vec3({i}.0, 1.5, -2.0));\n" for i in range(400))
+        cls.corpus = {
+            "empty": b"",
+            "one": b"\x7f",
+            "zeros": bytes(50000),
+            "random": bytes(rng.getrandbits(8) for _ in range(20000)),
+            "text": text.encode(),
+            "x86": synth_x86(40000, 1),
+        }
+        pe = fixture("fixture")
+        if os.path.exists(pe):
+            with open(pe, "rb") as f:
+                cls.corpus["pe"] = f.read()
+        cls.paths = {}
+        for name, data in cls.corpus.items():
+            p = os.path.join(cls.tmp, name + ".bin")
+            with open(p, "wb") as f:
+                f.write(data)
+            cls.paths[name] = p
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def roundtrip(self, name, *extra):
+        r = run_pack("--model-only", self.paths[name], *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        m = re.search(r"original (\d+) bytes, compressed (\d+) bytes.*round trip ok", r.stdout)
+        self.assertIsNotNone(m, r.stdout)
+        self.assertEqual(int(m.group(1)), len(self.corpus[name]))
+        return int(m.group(2))
+
+    def test_corpus_roundtrip(self):
+        self.assertIn("pe", self.corpus, "fixture.exe missing: build the pack_fixtures target")
+        for name in self.corpus:
+            with self.subTest(name=name):
+                c = self.roundtrip(name, "--fast")
+                if name == "zeros":
+                    self.assertLess(c, 50)
+                if name == "text":
+                    self.assertLess(c, len(self.corpus[name]) // 6)
+                if name == "random":  # the default model expands noise a little; the search fixes that
+                    self.assertLess(c, len(self.corpus[name]) * 1.03 + 32)
+
+    def test_x86_filter_roundtrip(self):
+        for name in ("x86", "pe", "random", "one", "empty"):
+            with self.subTest(name=name):
+                self.roundtrip(name, "--fast", "--x86")
+
+    def test_searched_roundtrip(self):
+        fast = self.roundtrip("x86", "--fast", "--x86")
+        searched = self.roundtrip("x86", "--x86", "--search", "2")
+        self.assertLessEqual(searched, fast + 8)
+
+
+def patched(data, edits):
+    b = bytearray(data)
+    for off, fmt, val in edits:
+        struct.pack_into(fmt, b, off, val)
+    return bytes(b)
+
+
+class BadInputs(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-bad-")
+        with open(fixture("fixture"), "rb") as f:
+            cls.exe = f.read()
+        cls.lfa = struct.unpack_from("<I", cls.exe, 0x3C)[0]
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def refused(self, name, data, reason):
+        p = os.path.join(self.tmp, name)
+        with open(p, "wb") as f:
+            f.write(data)
+        out = p + ".out.exe"
+        r = run_pack(p, "-o", out, "--fast")
+        self.assertEqual(r.returncode, 1, f"{name}: rc {r.returncode}\n{r.stdout}\n{r.stderr}")
+        self.assertRegex(r.stderr, reason)
+        self.assertFalse(os.path.exists(out), "no output for a refused input")
+
+    def test_truncated(self):
+        for n in (0, 10, 100, 0x100, 0x300, len(self.exe) // 2):
+            with self.subTest(n=n):
+                self.refused(f"trunc{n}.exe", self.exe[:n], r"(?i)truncated|not a PE")
+
+    def test_text_file(self):
+        self.refused("notes.txt", b"This is a text file, not a program.\n" * 20, r"not a PE")
+
+    def test_garbage(self):
+        rng = random.Random(5)
+        for i in range(20):
+            data = bytearray(rng.getrandbits(8) for _ in range(rng.randrange(64, 4096)))
+            data[0:2] = b"MZ"
+            if i % 2:
+                struct.pack_into("<I", data, 0x3C, 0x40)
+                data[0x40:0x44] = b"PE\0\0"
+                struct.pack_into("<H", data, 0x44, 0x14C)
+                struct.pack_into("<H", data, 0x58, 0x10B)
+            with self.subTest(i=i):
+                p = os.path.join(self.tmp, f"garbage{i}.exe")
+                with open(p, "wb") as f:
+                    f.write(data)
+                r = run_pack(p, "-o", p + ".out", "--fast")
+                self.assertEqual(r.returncode, 1, r.stderr)
+                self.assertTrue(r.stderr.startswith("pack: "), r.stderr)
+
+    def test_pe64(self):
+        fh = self.lfa + 4
+        data = patched(self.exe, [(fh, "<H", 0x8664), (fh + 20, "<H", 0x20B)])
+        self.refused("pe64.exe", data, r"64-bit|PE32\+")
+
+    def test_dll(self):
+        fh = self.lfa + 4
+        ch = struct.unpack_from("<H", self.exe, fh + 18)[0]
+        self.refused("lib.dll", patched(self.exe, [(fh + 18, "<H", ch | 0x2000)]), r"DLL")
+
+    def test_exports_tls_ordinal_relocs(self):
+        oh = self.lfa + 24
+        dd = oh + 96
+        self.refused("exports.exe", patched(self.exe, [(dd, "<I", 0x1000), (dd + 4, "<I", 40)]), r"exports")
+        self.refused("tls.exe", patched(self.exe, [(dd + 9 * 8, "<I", 0x1000), (dd + 9 * 8 + 4, "<I", 24)]), r"TLS")
+        dllch = struct.unpack_from("<H", self.exe, oh + 70)[0]
+        self.refused("aslr.exe", patched(self.exe, [(oh + 70, "<H", dllch | 0x40), (dd + 5 * 8, "<I", 0x1000),
+                                                    (dd + 5 * 8 + 4, "<I", 8)]), r"relocations needed")
+        self.refused("lowbase.exe", patched(self.exe, [(oh + 28, "<I", 0x10000)]), r"relocations needed")
+        self.refused("huge.exe", patched(self.exe, [(oh + 56, "<I", 0x10000000)]), r"too large")
+
+    def test_ordinal_unresolvable(self):
+        import pefile
+        pe = pefile.PE(data=self.exe)
+        imp = pe.DIRECTORY_ENTRY_IMPORT[0]
+        first = imp.struct.OriginalFirstThunk or imp.struct.FirstThunk
+        off = pe.get_offset_from_rva(first)
+        self.refused("ordinal.exe", patched(self.exe, [(off, "<I", 0x80120000)]), r"ordinal")
+
+
+def wine_available():
+    return shutil.which("wine") is not None and shutil.which("wineboot") is not None
+
+
+class PackedFixtures(unittest.TestCase):
+    """Pack the fixtures, run packed and unpacked under one private Wine prefix."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-wine-")
+        cls.results = {}
+        for name in FIXTURE_NAMES:
+            out = os.path.join(cls.tmp, name + ".packed.exe")
+            rep = out + ".report.txt"
+            # the small fixture with the default model, the big one with a short search
+            extra = ["--fast"] if name == "fixture" else ["--search", "4"]
+            r = run_pack(fixture(name), "-o", out, "--map", fixture(name, ".map"), "--report", rep, *extra)
+            cls.results[name] = (r, out, rep)
+        cls.env = None
+        if wine_available():
+            env = dict(os.environ)
+            env["WINEPREFIX"] = os.path.join(cls.tmp, "prefix")
+            env["WINEARCH"] = "win32"
+            env["WINEDEBUG"] = "-all"
+            env.pop("DISPLAY", None)
+            subprocess.run(["wineboot", "-i"], env=env, capture_output=True, timeout=300)
+            cls.env = env
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.env:
+            subprocess.run(["wineserver", "-k"], env=cls.env, capture_output=True, timeout=60)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def wine(self, exe):
+        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=120)
+        return r.returncode, r.stdout
+
+    def test_pack_succeeds_and_headline(self):
+        for name in FIXTURE_NAMES:
+            with self.subTest(name=name):
+                r, out, rep = self.results[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertRegex(r.stdout, r"packed \d+ bytes, unpacked \d+ bytes; (xz raw x86 lzma1 9e \d+ bytes; "
+                                           r"ratio [0-9.]+|xz not found)")
+                self.assertRegex(r.stdout, r"pack [0-9.]+s, depack [0-9.]+s")
+                self.assertLess(os.path.getsize(out), os.path.getsize(fixture(name)))
+
+    def test_same_behaviour_under_wine(self):
+        if not self.env:
+            self.skipTest("wine not installed")
+        for name in FIXTURE_NAMES:
+            with self.subTest(name=name):
+                r, out, rep = self.results[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                rc0, out0 = self.wine(fixture(name))
+                rc1, out1 = self.wine(out)
+                self.assertIn(b"checksum", out0)
+                self.assertNotEqual(rc0, 0)
+                self.assertEqual((rc1, out1), (rc0, out0))
+
+    def test_pefile_clean(self):
+        import pefile
+        for name in FIXTURE_NAMES:
+            with self.subTest(name=name):
+                r, out, rep = self.results[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                pe = pefile.PE(out)
+                pe.full_load()
+                self.assertEqual(pe.get_warnings(), [])
+                src = pefile.PE(fixture(name))
+                oh, fh = pe.OPTIONAL_HEADER, pe.FILE_HEADER
+                self.assertEqual(fh.Machine, 0x14C)
+                self.assertTrue(fh.Characteristics & 0x0001, "RELOCS_STRIPPED")
+                self.assertFalse(fh.Characteristics & 0x2000, "not a DLL")
+                self.assertFalse(oh.DllCharacteristics & 0x0040, "DYNAMIC_BASE cleared")
+                self.assertEqual(oh.DATA_DIRECTORY[5].Size, 0, "no relocations")
+                self.assertEqual(oh.DATA_DIRECTORY[9].Size, 0, "no TLS")
+                self.assertEqual(oh.FileAlignment, 0x200)
+                self.assertEqual(oh.SectionAlignment, 0x1000)
+                self.assertLessEqual(oh.SizeOfHeaders, oh.AddressOfEntryPoint)
+                self.assertEqual(oh.SizeOfHeaders % oh.FileAlignment, 0)
+                self.assertEqual(oh.ImageBase % 0x10000, 0)
+                self.assertGreaterEqual(oh.ImageBase, 0x10000)
+                for f in ("SizeOfStackReserve", "SizeOfStackCommit", "SizeOfHeapReserve", "SizeOfHeapCommit",
+                          "Subsystem"):
+                    self.assertEqual(getattr(oh, f), getattr(src.OPTIONAL_HEADER, f), f)
+                # original sections land at their original addresses
+                shift = src.OPTIONAL_HEADER.ImageBase - oh.ImageBase
+                self.assertEqual(shift % 0x10000, 0)
+                end = 0x1000
+                for s in pe.sections:
+                    self.assertEqual(s.VirtualAddress, end, "sections contiguous")
+                    end = s.VirtualAddress + (s.Misc_VirtualSize + 0xFFF) // 0x1000 * 0x1000
+                    self.assertFalse((s.Characteristics & 0x80000000) and (s.Characteristics & 0x20000000),
+                                     "no W+X section")
+                    self.assertEqual(s.PointerToRawData % 0x200, 0)
+                    self.assertEqual(s.SizeOfRawData % 0x200, 0)
+                self.assertEqual(oh.SizeOfImage, end)
+                ep = pe.get_section_by_rva(oh.AddressOfEntryPoint)
+                self.assertTrue(ep.Characteristics & 0x20000000, "entry point executable")
+                for s in src.sections:
+                    if s.Characteristics & 0x20000000:
+                        d = pe.get_section_by_rva(s.VirtualAddress + shift)
+                        self.assertIsNotNone(d)
+                        self.assertTrue(d.Characteristics & 0x20000000, "code lands in an executable section")
+                imports = {(e.dll.lower(), i.name) for e in pe.DIRECTORY_ENTRY_IMPORT for i in e.imports}
+                self.assertEqual(imports, {(b"kernel32.dll", b"GetModuleHandleA"),
+                                           (b"kernel32.dll", b"GetProcAddress")})
+                self.assertEqual(os.path.getsize(out) % 0x200, 0)
+
+    def test_report(self):
+        for name in FIXTURE_NAMES:
+            with self.subTest(name=name):
+                r, out, rep = self.results[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with open(rep) as f:
+                    text = f.read()
+                for part in ("headers", "stub", "code (compressed)", "data (compressed)",
+                             "import names (compressed)", "packed file"):
+                    self.assertIn(part, text)
+                self.assertRegex(text, r"\n\s+[0-9.]+\s+\d+\s+[0-9.]+\s+0x[0-9a-f]{8} entry@0\n")
+                self.assertRegex(text, r"\n\s+[0-9.]+\s+\d+\s+[0-9.]+\s+0x[0-9a-f]{8} _?mix\b")
+                total = float(re.search(r"compressed stream total\s+(\d+)", text).group(1))
+                per_sym = sum(float(m.group(1)) for m in
+                              re.finditer(r"^\s+([0-9.]+)\s+\d+\s+[0-9.]+\s+0x[0-9a-f]{8} ", text, re.M))
+                # symbols cover the sections (not the import names), within rounding
+                self.assertLess(per_sym, total + 8)
+                self.assertGreater(per_sym, total * 0.8)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,258 @@
+// codec.h - host-side driver around model.h: encode, decode, cost evaluation
+// and the pack-time search of the context set and parameters of each part.
+#pragma once
+#include "model.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+namespace pk {
+
+static_assert(sizeof(PkModel) <= PK_MODEL_RESERVE, "PK_MODEL_RESERVE too small");
+
+struct Part {
+    uint32_t len;
+    PkCfg cfg;
+};
+
+inline std::vector<uint8_t> cfg_bytes(const PkCfg &c)
+{
+    std::vector<uint8_t> v;
+    v.push_back(c.n);
+    for (int i = 0; i < c.n; i++) v.push_back(c.mask[i]);
+    v.push_back(c.limit);
+    v.push_back(c.lr);
+    v.push_back(c.mix[0]);
+    v.push_back(c.mix[1]);
+    v.push_back(c.mml);
+    v.push_back((uint8_t)c.xmask);
+    v.push_back((uint8_t)(c.xmask >> 8));
+    return v;
+}
+
+inline uint32_t mem_size(uint32_t tbits, uint32_t total)
+{
+    return PK_MODEL_RESERVE + PK_MEM_FIXED + PK_MEM_HT(tbits) + total + 64;
+}
+
+// hash table size: no collision check, so keep the load low (2^24 slots = 64 MB at most)
+inline uint32_t choose_tbits(uint32_t total)
+{
+    uint32_t b = 16;
+    while (b < 24 && (1u << b) < total * 8u * 16u) b++;
+    return b;
+}
+
+struct Mem {
+    std::unique_ptr<uint8_t[]> p;
+    explicit Mem(size_t n) : p(new uint8_t[n]()) {}
+};
+
+// defaults: what the search found for the intro's code and data (they carry
+// over to other x86 code well); --fast uses them as they are
+inline PkCfg default_cfg(bool code)
+{
+    PkCfg c;
+    memset(&c, 0, sizeof c);
+    static const uint8_t mc[] = {0x00, 0x01, 0x02, 0x04, 0x03, 0x08, 0xA0};
+    static const uint8_t md[] = {0x00, 0x01, 0x03, 0x02, 0x0C, 0x05, 0x07, 0xAA, 0x88};
+    const uint8_t *m = code ? mc : md;
+    c.n = code ? sizeof mc : sizeof md;
+    for (int i = 0; i < c.n; i++) c.mask[i] = m[i];
+    c.limit = code ? 14 : 10;
+    c.lr = 31;
+    c.mix[0] = code ? 5 : 2;
+    c.mix[1] = code ? 2 : 1;
+    c.mml = 5;
+    c.xmask = code ? 0x0069 : 0;
+    return c;
+}
+
+static inline const float *cost_table()
+{
+    static float t[4097];
+    static bool init = false;
+    if (!init) {
+        for (int i = 1; i <= 4096; i++) t[i] = (float)-std::log2(i / 4096.0);
+        t[0] = 12.0f;
+        init = true;
+    }
+    return t;
+}
+
+// Encode the concatenated parts of data. cost (optional) gets bits per byte.
+inline std::vector<uint8_t> encode(const uint8_t *data, const std::vector<Part> &parts, uint32_t tbits,
+                                   std::vector<float> *cost = nullptr)
+{
+    uint32_t total = 0;
+    for (auto &p : parts) total += p.len;
+    Mem mem(mem_size(tbits, total));
+    PkModel m;
+    pk_init(&m, mem.p.get(), tbits);
+    std::vector<uint8_t> out(total + total / 2 + 64);
+    PkEnc e;
+    pk_enc_init(&e, out.data(), (uint32_t)out.size());
+    const float *ct = cost_table();
+    if (cost) cost->assign(total, 0.0f);
+    uint32_t pos = 0;
+    for (size_t k = 0; k < parts.size(); k++) {
+        pk_part(&m, &parts[k].cfg, (uint32_t)k);
+        for (uint32_t i = 0; i < parts[k].len; i++, pos++) {
+            int c = data[pos];
+            float bits = 0;
+            for (int j = 7; j >= 0; j--) {
+                int y = c >> j & 1;
+                int p = pk_predict(&m);
+                bits += ct[y ? p : 4096 - p];
+                pk_enc_bit(&e, p, y);
+                pk_update(&m, y);
+            }
+            if (cost) (*cost)[pos] = bits;
+        }
+    }
+    pk_enc_flush(&e);
+    out.resize(e.len);
+    // the decoder reads zeros past the end: trailing zero bytes are free
+    while (!out.empty() && out.back() == 0) out.pop_back();
+    return out;
+}
+
+inline std::vector<uint8_t> decode(const uint8_t *comp, size_t clen, const std::vector<Part> &parts,
+                                   uint32_t tbits)
+{
+    uint32_t total = 0;
+    for (auto &p : parts) total += p.len;
+    Mem mem(mem_size(tbits, total));
+    PkModel m;
+    pk_init(&m, mem.p.get(), tbits);
+    PkDec d;
+    pk_dec_init(&d, comp, (uint32_t)clen);
+    for (size_t k = 0; k < parts.size(); k++) {
+        pk_part(&m, &parts[k].cfg, (uint32_t)k);
+        pk_decode(&m, &d, parts[k].len);
+    }
+    return std::vector<uint8_t>(m.buf, m.buf + total);
+}
+
+// Cost in bits of data[start, start+len) coded alone with cfg (history before
+// start is visible to the contexts, the tables start empty).
+struct Evaluator {
+    const uint8_t *data;
+    uint32_t start, len, tbits;
+    Mem mem;
+    Evaluator(const uint8_t *d, uint32_t s, uint32_t l, uint32_t tb)
+        : data(d), start(s), len(l), tbits(tb), mem(mem_size(tb, s + l)) {}
+    double operator()(const PkCfg &c)
+    {
+        memset(mem.p.get(), 0, mem_size(tbits, start + len));
+        PkModel m;
+        pk_init(&m, mem.p.get(), tbits);
+        memcpy(m.buf, data, start);
+        m.pos = start;
+        pk_part(&m, &c, 0);
+        const float *ct = cost_table();
+        double bits = 0;
+        for (uint32_t i = 0; i < len; i++) {
+            int ch = data[start + i];
+            for (int j = 7; j >= 0; j--) {
+                int y = ch >> j & 1;
+                int p = pk_predict(&m);
+                bits += ct[y ? p : 4096 - p];
+                pk_update(&m, y);
+            }
+        }
+        return bits;
+    }
+};
+
+// Greedy search (Crinkler-style): add masks that help, drop masks that do not,
+// then coordinate descent on the parameters; stops at the time budget.
+inline PkCfg search(const uint8_t *data, uint32_t start, uint32_t len, PkCfg best, uint32_t tbits,
+                    double seconds, bool verbose, double *best_bits = nullptr)
+{
+    using clk = std::chrono::steady_clock;
+    auto t0 = clk::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(clk::now() - t0).count(); };
+    Evaluator ev(data, start, len, tbits);
+    double bc = ev(best);
+    int evals = 1;
+    auto tryc = [&](const PkCfg &c) {
+        double v = ev(c);
+        evals++;
+        if (v < bc - 0.5) {
+            bc = v;
+            best = c;
+            return true;
+        }
+        return false;
+    };
+    double per_eval = elapsed();
+    if (seconds > 0 && len > 0) {
+        // masks in an order that puts the likely useful ones first
+        std::vector<uint8_t> cand;
+        static const uint8_t first[] = {0x01, 0x03, 0x07, 0x0F, 0x1F, 0x3F, 0x7F, 0xFF, 0x02, 0x04, 0x08,
+                                        0x05, 0x06, 0x0C, 0x0A, 0x09, 0x0B, 0x0D, 0x0E, 0x10, 0x11, 0x12,
+                                        0x18, 0x30, 0x88, 0x44, 0x22, 0x80, 0x40, 0x20, 0x00, 0x81, 0x83,
+                                        0x8F, 0xF0, 0xCC, 0x33, 0x55, 0xAA};
+        bool seen[256] = {};
+        for (uint8_t x : first) { cand.push_back(x); seen[x] = true; }
+        for (int i = 0; i < 256; i++) {
+            int r = 0;
+            for (int b = 0; b < 8; b++) r |= (i >> b & 1) << (7 - b);
+            if (!seen[r]) { cand.push_back((uint8_t)r); seen[r] = true; }
+        }
+        bool improved = true;
+        for (int round = 0; improved && round < 3; round++) {
+            improved = false;
+            // parameters
+            static const uint8_t lims[] = {6, 10, 14, 20, 30, 45, 70, 127, 255};
+            static const uint8_t lrs[] = {3, 5, 8, 11, 14, 18, 24, 31, 40, 48};
+            static const uint8_t mixs[] = {0, 1, 2, 3, 4, 5};
+            static const uint8_t mms[] = {0, 4, 5, 6, 8, 12, 16};
+            for (uint8_t v : lims) { if (elapsed() > seconds) break; PkCfg c = best; c.limit = v; improved |= tryc(c); }
+            for (uint8_t v : lrs) { if (elapsed() > seconds) break; PkCfg c = best; c.lr = v; improved |= tryc(c); }
+            for (uint8_t v : mixs) { if (elapsed() > seconds) break; PkCfg c = best; c.mix[0] = v; improved |= tryc(c); }
+            for (uint8_t v : mixs) { if (elapsed() > seconds) break; PkCfg c = best; c.mix[1] = v; improved |= tryc(c); }
+            { PkCfg c = best; c.mix[1] = 0xFF; if (elapsed() < seconds) improved |= tryc(c); }
+            for (uint8_t v : mms) { if (elapsed() > seconds) break; PkCfg c = best; c.mml = v; improved |= tryc(c); }
+            // drop
+            for (int i = 0; i < best.n && elapsed() < seconds; i++) {
+                PkCfg c = best;
+                for (int j = i; j + 1 < c.n; j++) c.mask[j] = c.mask[j + 1];
+                auto drop = [i](uint16_t m) { return (uint16_t)((m & ((1u << i) - 1)) | ((m >> (i + 1)) << i)); };
+                c.xmask = drop(c.xmask);
+                c.n--;
+                if (tryc(c)) { improved = true; i--; }
+            }
+            // models that see the x86 parser state
+            for (int i = 0; i < best.n && elapsed() < seconds; i++) {
+                PkCfg c = best;
+                c.xmask ^= (uint16_t)(1 << i);
+                improved |= tryc(c);
+            }
+            // add / replace
+            for (uint8_t mk : cand) {
+                if (elapsed() > seconds) break;
+                bool have = false;
+                for (int i = 0; i < best.n; i++) have |= best.mask[i] == mk;
+                if (have) continue;
+                if (best.n < PK_MAXM) {
+                    PkCfg c = best;
+                    c.mask[c.n++] = mk;
+                    improved |= tryc(c);
+                }
+            }
+        }
+    }
+    if (verbose)
+        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs (%.3fs each): %.0f bytes\n", len, evals,
+                elapsed(), per_eval, bc / 8);
+    if (best_bits) *best_bits = bc;
+    return best;
+}
+
+}  // namespace pk

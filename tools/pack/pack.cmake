@@ -1,0 +1,116 @@
+# tools/pack/pack.cmake - the intro packer, included from the top-level native
+# CMakeLists.txt.  Defines:
+#   pack              native packer, ${CMAKE_BINARY_DIR}/pack
+#   pack_unit_tests   GoogleTest: decoder round trips, x86 filter symmetry
+#   pack_fixtures     Win32 test programs (tests/pack/fixtures) for the Wine tests
+#   intro_pack(IN OUT MAP)  custom command OUT <- pack IN --map MAP
+# Tests: pack.unit, pack.python (add_test). HOST_PYTHON (set by the top-level CMakeLists) is
+# Debian's python3, whose python3-pefile tools/lib/deps.sh installs.
+find_program(PACK_MINGW_GCC i686-w64-mingw32-gcc REQUIRED)
+find_program(PACK_NASM nasm REQUIRED)
+find_package(GTest REQUIRED)
+
+set(PACK_SRC_DIR ${CMAKE_CURRENT_LIST_DIR})
+set(PACK_TEST_DIR ${CMAKE_CURRENT_LIST_DIR}/../../tests/pack)
+get_filename_component(PACK_TEST_DIR ${PACK_TEST_DIR} ABSOLUTE)
+set(PACK_GEN_DIR ${CMAKE_BINARY_DIR}/pack_gen)
+
+# The stub: a small PE with a relocation table, so pack can rebase it.
+# -fno-inline-functions-called-once and -mregparm=3 each save a few hundred bytes.
+set(PACK_STUB_FLAGS -Os -std=c99 -Wall -ffreestanding -nostdlib -fno-asynchronous-unwind-tables
+    -fno-inline-functions-called-once -mregparm=3 -fno-ident
+    -fno-tree-loop-distribute-patterns -fno-stack-protector -fomit-frame-pointer
+    -Wl,--dynamicbase -Wl,--enable-reloc-section
+    -Wl,--section-alignment,0x20 -Wl,--file-alignment,0x20 -Wl,-s)
+# stage 2 (stub.c, the decoder; entry stub_main) and stage 1 (stage1.asm,
+# position-independent, which unpacks stage 2)
+add_custom_command(
+    OUTPUT ${PACK_GEN_DIR}/pack_stub.exe
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_GEN_DIR}
+    COMMAND ${PACK_MINGW_GCC} ${PACK_STUB_FLAGS} -Wl,-e,_stub_main -I${PACK_SRC_DIR}
+            -o ${PACK_GEN_DIR}/pack_stub.exe ${PACK_SRC_DIR}/stub.c
+    DEPENDS ${PACK_SRC_DIR}/stub.c ${PACK_SRC_DIR}/model.h
+    COMMENT "pack: building the stub (stage 2)"
+    VERBATIM)
+add_custom_command(
+    OUTPUT ${PACK_GEN_DIR}/pack_stage1.bin
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_GEN_DIR}
+    COMMAND ${PACK_NASM} -f bin -o ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/stage1.asm
+    DEPENDS ${PACK_SRC_DIR}/stage1.asm
+    COMMENT "pack: building the stub (stage 1)"
+    VERBATIM)
+add_custom_command(
+    OUTPUT ${PACK_GEN_DIR}/pack_stub.h ${PACK_GEN_DIR}/pack_stage1.h
+    COMMAND ${CMAKE_COMMAND} -DIN=${PACK_GEN_DIR}/pack_stub.exe -DOUT=${PACK_GEN_DIR}/pack_stub.h
+            -DNAME=pack_stub_exe -P ${PACK_SRC_DIR}/bin2h.cmake
+    COMMAND ${CMAKE_COMMAND} -DIN=${PACK_GEN_DIR}/pack_stage1.bin -DOUT=${PACK_GEN_DIR}/pack_stage1.h
+            -DNAME=pack_stage1_bin -P ${PACK_SRC_DIR}/bin2h.cmake
+    DEPENDS ${PACK_GEN_DIR}/pack_stub.exe ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/bin2h.cmake
+    VERBATIM)
+
+add_executable(pack ${PACK_SRC_DIR}/pack.cpp ${PACK_GEN_DIR}/pack_stub.h ${PACK_GEN_DIR}/pack_stage1.h)
+target_include_directories(pack PRIVATE ${PACK_SRC_DIR} ${PACK_GEN_DIR})
+target_compile_features(pack PRIVATE cxx_std_17)
+target_compile_options(pack PRIVATE -O2 -Wall)
+set_target_properties(pack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(pack_unit_tests ${PACK_TEST_DIR}/test_model.cpp ${PACK_GEN_DIR}/pack_stub.h)
+target_include_directories(pack_unit_tests PRIVATE ${PACK_SRC_DIR} ${PACK_GEN_DIR})
+target_compile_features(pack_unit_tests PRIVATE cxx_std_17)
+target_compile_options(pack_unit_tests PRIVATE -O2)
+target_link_libraries(pack_unit_tests PRIVATE GTest::gtest_main)
+set_target_properties(pack_unit_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Win32 fixtures: no CRT, linked like the intro.
+set(PACK_FIX_DIR ${CMAKE_BINARY_DIR}/pack_fixtures)
+set(PACK_FIX_FLAGS -Os -std=c99 -ffreestanding -nostdlib -fno-asynchronous-unwind-tables
+    -fno-tree-loop-distribute-patterns -fno-stack-protector
+    -Wl,-e,_entry@0 -Wl,--disable-dynamicbase -Wl,--image-base,0x400000 -s)
+set(PACK_FIXTURE_OUTPUTS)
+foreach(fx fixture fixture_big)
+    set(_def)
+    if(fx STREQUAL "fixture_big")
+        set(_def -DBIG=1)
+    endif()
+    add_custom_command(
+        OUTPUT ${PACK_FIX_DIR}/${fx}.exe ${PACK_FIX_DIR}/${fx}.map
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_FIX_DIR}
+        COMMAND ${PACK_MINGW_GCC} ${PACK_FIX_FLAGS} ${_def}
+                -o ${PACK_FIX_DIR}/${fx}.exe -Wl,-Map=${PACK_FIX_DIR}/${fx}.map
+                ${PACK_TEST_DIR}/fixtures/fixture.c -lkernel32 -luser32
+        DEPENDS ${PACK_TEST_DIR}/fixtures/fixture.c
+        COMMENT "pack: building test fixture ${fx}.exe"
+        VERBATIM)
+    list(APPEND PACK_FIXTURE_OUTPUTS ${PACK_FIX_DIR}/${fx}.exe)
+endforeach()
+add_custom_target(pack_fixtures ALL DEPENDS ${PACK_FIXTURE_OUTPUTS})
+
+enable_testing()
+add_test(NAME pack.unit COMMAND pack_unit_tests)
+add_test(NAME pack.python
+         COMMAND ${HOST_PYTHON} -m unittest discover -s ${PACK_TEST_DIR} -p "test_*.py" -v)
+set_tests_properties(pack.python PROPERTIES
+    ENVIRONMENT "PACK_BIN=${CMAKE_BINARY_DIR}/pack;PACK_FIXTURES=${PACK_FIX_DIR}"
+    TIMEOUT 900)
+
+# intro_pack(IN OUT MAP [DEPENDS target...]): OUT is the packed IN; report in
+# OUT.report.txt; the target is <name of OUT>_packed (intro.exe -> intro_packed).
+# DEPENDS: targets that produce IN/MAP when they come from another directory or
+# an ExternalProject.  INTRO_PACK_ARGS adds options, e.g. --fast (no model
+# search, ~0.1 s instead of ~20 s) or --search 60.
+set(INTRO_PACK_ARGS "" CACHE STRING "extra arguments for pack in intro_pack()")
+function(intro_pack IN OUT MAP)
+    cmake_parse_arguments(PARSE_ARGV 3 _ip "" "" "DEPENDS")
+    separate_arguments(_extra UNIX_COMMAND "${INTRO_PACK_ARGS}")
+    add_custom_command(
+        OUTPUT ${OUT} ${OUT}.report.txt
+        COMMAND $<TARGET_FILE:pack> ${IN} -o ${OUT} --map ${MAP} --report ${OUT}.report.txt ${_extra}
+        DEPENDS pack ${IN} ${MAP} ${_ip_DEPENDS}
+        COMMENT "pack: ${IN} -> ${OUT}"
+        VERBATIM)
+    get_filename_component(_name ${OUT} NAME_WE)
+    add_custom_target(${_name}_packed ALL DEPENDS ${OUT})
+    if(_ip_DEPENDS)
+        add_dependencies(${_name}_packed ${_ip_DEPENDS})
+    endif()
+endfunction()
