@@ -5,7 +5,7 @@ GlApi gl;
 // All names in one string, "Clear\0Viewport\0...": compresses far better than a pointer table
 // of separate strings, and the loop below is the only code that reads it.
 #define GL_API_NAME(name, type) #name "\0"
-static const char gl_names[] = GL_FUNCTIONS(GL_API_NAME);
+static const char gl_names[] = GL_FUNCTIONS(GL_API_NAME) GL_FUNCTIONS_HOST(GL_API_NAME);
 #undef GL_API_NAME
 
 int gl_load(GlProcLoader loader, const char** missing)

@@ -15,25 +15,17 @@
 // and the loader adds the prefix, so the name table stores 2 bytes less per entry.
 // Keep only what the core calls: each entry costs its name's bytes in the exe.
 #define GL_FUNCTIONS(X)                                                        \
-    X(GetString, PFNGLGETSTRINGPROC)                                        \
     X(GetIntegerv, PFNGLGETINTEGERVPROC)                                    \
-    X(GetError, PFNGLGETERRORPROC)                                          \
     X(Enable, PFNGLENABLEPROC)                                              \
     X(Disable, PFNGLDISABLEPROC)                                            \
     X(Viewport, PFNGLVIEWPORTPROC)                                          \
     X(Scissor, PFNGLSCISSORPROC)                                            \
     X(Clear, PFNGLCLEARPROC)                                                \
     X(ClearColor, PFNGLCLEARCOLORPROC)                                      \
-    X(DepthFunc, PFNGLDEPTHFUNCPROC)                                        \
-    X(DepthMask, PFNGLDEPTHMASKPROC)                                        \
-    X(CullFace, PFNGLCULLFACEPROC)                                          \
-    X(BlendFunc, PFNGLBLENDFUNCPROC)                                        \
-    X(Finish, PFNGLFINISHPROC)                                              \
     X(ReadPixels, PFNGLREADPIXELSPROC)                                      \
     X(PixelStorei, PFNGLPIXELSTOREIPROC)                                    \
     X(DrawArrays, PFNGLDRAWARRAYSPROC)                                      \
     X(DrawElements, PFNGLDRAWELEMENTSPROC)                                  \
-    X(DrawElementsInstanced, PFNGLDRAWELEMENTSINSTANCEDPROC)                \
     X(CreateShader, PFNGLCREATESHADERPROC)                                  \
     X(ShaderSource, PFNGLSHADERSOURCEPROC)                                  \
     X(CompileShader, PFNGLCOMPILESHADERPROC)                                \
@@ -48,8 +40,6 @@
     X(Uniform1i, PFNGLUNIFORM1IPROC)                                        \
     X(Uniform1f, PFNGLUNIFORM1FPROC)                                        \
     X(Uniform2f, PFNGLUNIFORM2FPROC)                                        \
-    X(Uniform3f, PFNGLUNIFORM3FPROC)                                        \
-    X(Uniform1fv, PFNGLUNIFORM1FVPROC)                                      \
     X(Uniform3fv, PFNGLUNIFORM3FVPROC)                                      \
     X(Uniform4fv, PFNGLUNIFORM4FVPROC)                                      \
     X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                          \
@@ -57,9 +47,6 @@
     X(BindVertexArray, PFNGLBINDVERTEXARRAYPROC)                            \
     X(CreateBuffers, PFNGLCREATEBUFFERSPROC)                                \
     X(NamedBufferStorage, PFNGLNAMEDBUFFERSTORAGEPROC)                      \
-    X(NamedBufferSubData, PFNGLNAMEDBUFFERSUBDATAPROC)                      \
-    X(GetNamedBufferSubData, PFNGLGETNAMEDBUFFERSUBDATAPROC)                \
-    X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                              \
     X(VertexArrayVertexBuffer, PFNGLVERTEXARRAYVERTEXBUFFERPROC)            \
     X(VertexArrayElementBuffer, PFNGLVERTEXARRAYELEMENTBUFFERPROC)          \
     X(EnableVertexArrayAttrib, PFNGLENABLEVERTEXARRAYATTRIBPROC)            \
@@ -69,11 +56,9 @@
     X(CreateTextures, PFNGLCREATETEXTURESPROC)                              \
     X(TextureStorage2D, PFNGLTEXTURESTORAGE2DPROC)                          \
     X(TextureStorage3D, PFNGLTEXTURESTORAGE3DPROC)                          \
-    X(TextureSubImage2D, PFNGLTEXTURESUBIMAGE2DPROC)                        \
     X(TextureSubImage3D, PFNGLTEXTURESUBIMAGE3DPROC)                        \
     X(TextureParameteri, PFNGLTEXTUREPARAMETERIPROC)                        \
     X(GenerateTextureMipmap, PFNGLGENERATETEXTUREMIPMAPPROC)                \
-    X(GetTextureImage, PFNGLGETTEXTUREIMAGEPROC)                            \
     X(BindTextureUnit, PFNGLBINDTEXTUREUNITPROC)                            \
     X(BindImageTexture, PFNGLBINDIMAGETEXTUREPROC)                          \
     X(DeleteTextures, PFNGLDELETETEXTURESPROC)                              \
@@ -82,14 +67,28 @@
     X(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC)                            \
     X(NamedFramebufferTexture, PFNGLNAMEDFRAMEBUFFERTEXTUREPROC)            \
     X(NamedFramebufferTextureLayer, PFNGLNAMEDFRAMEBUFFERTEXTURELAYERPROC)  \
-    X(NamedFramebufferDrawBuffers, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC)    \
-    X(CheckNamedFramebufferStatus, PFNGLCHECKNAMEDFRAMEBUFFERSTATUSPROC)    \
     X(DispatchCompute, PFNGLDISPATCHCOMPUTEPROC)                            \
     X(MemoryBarrier, PFNGLMEMORYBARRIERPROC)
+
+// Entry points only the runner, the tests and the test exe call (read-backs, timing, renderer
+// names): kept out of the compo exe's name table.
+#include "config.h"
+#if INTRO_SHIP
+#define GL_FUNCTIONS_HOST(X)
+#else
+#define GL_FUNCTIONS_HOST(X) \
+    X(GetString, PFNGLGETSTRINGPROC)                                          \
+    X(GetError, PFNGLGETERRORPROC)                                            \
+    X(Finish, PFNGLFINISHPROC)                                                \
+    X(GetNamedBufferSubData, PFNGLGETNAMEDBUFFERSUBDATAPROC)                  \
+    X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                                \
+    X(GetTextureImage, PFNGLGETTEXTUREIMAGEPROC)
+#endif
 
 struct GlApi {
 #define GL_API_MEMBER(name, type) type name;
     GL_FUNCTIONS(GL_API_MEMBER)
+    GL_FUNCTIONS_HOST(GL_API_MEMBER)
 #undef GL_API_MEMBER
 };
 extern GlApi gl;
