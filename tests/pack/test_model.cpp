@@ -2,7 +2,7 @@
 // the stub decoder is built from): round trips on a corpus, x86 filter
 // forward/inverse symmetry on random inputs, and the report's cost accounting.
 #include "codec.h"
-#include "pack_stub.h"
+#include "pack_stage2.h"
 
 #include <gtest/gtest.h>
 
@@ -57,7 +57,7 @@ std::vector<std::pair<std::string, Bytes>> corpus()
     for (int i = 0; t.size() < 12000; i++)
         t += "The packer compresses the intro; line " + std::to_string(i * 7 % 113) + " of the text.\n";
     c.push_back({"text", Bytes(t.begin(), t.end())});
-    c.push_back({"pe", Bytes(pack_stub_exe, pack_stub_exe + sizeof pack_stub_exe)});
+    c.push_back({"pe", Bytes(pack_stub_bin, pack_stub_bin + sizeof pack_stub_bin)});
     c.push_back({"x86", synth_x86(30000, 7)});
     return c;
 }
@@ -171,7 +171,7 @@ TEST(PackX86Filter, CallsBecomeAbsolute)
 // the stage-1 model (what stage1.asm implements) round-trips the stage-2 stub
 TEST(PackStage1, RoundTrip)
 {
-    Bytes s(pack_stub_exe, pack_stub_exe + sizeof pack_stub_exe);
+    Bytes s(pack_stub_bin, pack_stub_bin + sizeof pack_stub_bin);
     std::vector<uint16_t> t(PK_S1_ENTRIES, 0);
     Bytes out(s.size() * 2 + 64);
     PkEnc e;

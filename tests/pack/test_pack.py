@@ -332,5 +332,81 @@ class PackedFixtures(unittest.TestCase):
                 self.assertGreater(per_sym, total * 0.8)
 
 
+class StubCorpus(unittest.TestCase):
+    """Stage 2 (stage2.asm) is a hand translation of model.h's decoder: pack
+    encodes and verifies with model.h, so any divergence of the asm shows up
+    only when the real stub runs.  Pack a corpus of variants of fixture_big
+    (its float table replaced by data of different kinds, each a different
+    input to the models, the match model and the x86 parser), each with the
+    default model and with a searched one (other masks, selectors, match
+    lengths, x86 contexts), run packed and unpacked under Wine and compare."""
+
+    KINDS = ("random", "zeros", "x86", "text", "runs", "ramp")
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-corpus-")
+        cls.env = None
+        if not wine_available():
+            return
+        with open(fixture("fixture_big"), "rb") as f:
+            exe = f.read()
+        # ftab starts with V(0..3) = -7, -6.484375, -4.96875, -2.453125 (exact floats)
+        off = exe.find(struct.pack("<4f", -7.0, -6.484375, -4.96875, -2.453125))
+        assert off > 0, "float table of fixture_big not found"
+        n = 16384
+        rng = random.Random(7)
+        text = "".join(f"uniform vec3 light{i % 23}; color += texture(t{i % 5}, uv * {i}.5).rgb;\n"
+                       for i in range(400)).encode()
+        payload = {
+            "random": bytes(rng.getrandbits(8) for _ in range(n)),
+            "zeros": bytes(n),
+            "x86": synth_x86(n, 3),
+            "text": text,
+            "runs": b"".join(bytes([rng.randrange(4)]) * rng.randrange(1, 40) for _ in range(2000)),
+            "ramp": bytes((i * 7 + (i >> 5)) & 255 for i in range(n)),
+        }
+        cls.cases = []
+        for kind in cls.KINDS:
+            data = bytearray(exe)
+            blob = payload[kind][:n]
+            data[off:off + len(blob)] = blob
+            src = os.path.join(cls.tmp, kind + ".exe")
+            with open(src, "wb") as f:
+                f.write(data)
+            for mode, extra in (("fast", ["--fast"]), ("search", ["--search", "1"])):
+                out = os.path.join(cls.tmp, f"{kind}.{mode}.packed.exe")
+                r = run_pack(src, "-o", out, *extra)
+                cls.cases.append((kind, mode, src, out, r))
+        env = dict(os.environ)
+        env["WINEPREFIX"] = os.path.join(cls.tmp, "prefix")
+        env["WINEARCH"] = "win32"
+        env["WINEDEBUG"] = "-all"
+        env.pop("DISPLAY", None)
+        subprocess.run(["wineboot", "-i"], env=env, capture_output=True, timeout=300)
+        cls.env = env
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.env:
+            subprocess.run(["wineserver", "-k"], env=cls.env, capture_output=True, timeout=60)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def wine(self, exe):
+        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=120)
+        return r.returncode, r.stdout
+
+    def test_stub_decodes_corpus_under_wine(self):
+        if not self.env:
+            self.skipTest("wine not installed")
+        self.assertEqual(len(self.cases), 2 * len(self.KINDS))
+        for kind, mode, src, out, r in self.cases:
+            with self.subTest(kind=kind, mode=mode):
+                self.assertEqual(r.returncode, 0, r.stderr)
+                rc0, out0 = self.wine(src)
+                self.assertIn(b"checksum", out0)
+                self.assertEqual(self.wine(out), (rc0, out0))
+
+
 if __name__ == "__main__":
     unittest.main()

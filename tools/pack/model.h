@@ -1,8 +1,12 @@
 /* model.h - the ONE source of truth for the packer's compression model.
  *
- * Plain C99, integer arithmetic only, so that the host encoder (g++ -O2,
- * x86-64) and the stub decoder (i686-w64-mingw32-gcc -Os, freestanding)
- * make bit-identical predictions.  No floats, no libc, no 64-bit division.
+ * Plain C99, integer arithmetic only.  The host encoder and decoder (pack,
+ * the tests) compile it; the packed exe's decoder is stage2.asm, a hand
+ * translation of the decoder half of this file that must make bit-identical
+ * predictions (README: "Stage 2 in assembly").  Any change to the decoder
+ * side here must be made there too; the Wine tests (pack.python:
+ * PackedFixtures, StubCorpus; wine_*) run the real stub on packed files.
+ * pk_op1, pk_op2 and the squash knots are copied into the stub by pack.
  *
  * Pieces:
  *   - x86 filter: E8/E9/0F8x rel32 -> absolute RVA (interval rotation, so it
@@ -97,7 +101,7 @@ PK_API void pk_x86(uint8_t *b, uint32_t n, uint32_t rva, uint32_t N, int inverse
 /* ------------------------------------------------------------------ model */
 
 typedef struct {
-    /* scalars first: the stub's code gets short (disp8) field offsets */
+    /* (stage2.asm keeps its own layout of this state) */
     uint32_t *ht;             /* 2^tbits counters: p ^ 2^21 (22 bits) << 10 | n (10 bits) */
     uint32_t *mt;             /* match table */
     int32_t *w;               /* 2 mixers * PK_MIXSETS * PK_NIN */
@@ -121,7 +125,7 @@ typedef struct {
     uint16_t rt[256];         /* 65536/(n+1.5) */
 } PkModel;
 
-/* room for a PkModel in front of the arena (the stub keeps its model there) */
+/* room in front of the arena: the stub keeps its model state there (stage2.asm, < 1 KB) */
 #define PK_MODEL_RESERVE 2048
 
 /* memory needed by pk_init for a history of nbuf bytes (bytes, 16-aligned parts) */

@@ -6,7 +6,7 @@
 #   intro_pack(IN OUT MAP)  custom command OUT <- pack IN --map MAP
 # Tests: pack.unit, pack.python (add_test). HOST_PYTHON (set by the top-level CMakeLists) is
 # Debian's python3, whose python3-pefile tools/lib/deps.sh installs.
-find_program(PACK_MINGW_GCC i686-w64-mingw32-gcc REQUIRED)
+find_program(PACK_MINGW_GCC i686-w64-mingw32-gcc REQUIRED)  # the Win32 test fixtures
 find_program(PACK_NASM nasm REQUIRED)
 find_package(GTest REQUIRED)
 
@@ -15,21 +15,14 @@ set(PACK_TEST_DIR ${CMAKE_CURRENT_LIST_DIR}/../../tests/pack)
 get_filename_component(PACK_TEST_DIR ${PACK_TEST_DIR} ABSOLUTE)
 set(PACK_GEN_DIR ${CMAKE_BINARY_DIR}/pack_gen)
 
-# The stub: a small PE with a relocation table, so pack can rebase it.
-# -fno-inline-functions-called-once and -mregparm=3 each save a few hundred bytes.
-set(PACK_STUB_FLAGS -Os -std=c99 -Wall -ffreestanding -nostdlib -fno-asynchronous-unwind-tables
-    -fno-inline-functions-called-once -mregparm=3 -fno-ident
-    -fno-tree-loop-distribute-patterns -fno-stack-protector -fomit-frame-pointer
-    -Wl,--dynamicbase -Wl,--enable-reloc-section
-    -Wl,--section-alignment,0x20 -Wl,--file-alignment,0x20 -Wl,-s)
-# stage 2 (stub.c, the decoder; entry stub_main) and stage 1 (stage1.asm,
-# position-independent, which unpacks stage 2)
+# stage 2 (stage2.asm, the decoder) and stage 1 (stage1.asm, which unpacks
+# stage 2): both nasm flat binaries, position-independent, parameters after a
+# magic that pack fills in.
 add_custom_command(
-    OUTPUT ${PACK_GEN_DIR}/pack_stub.exe
+    OUTPUT ${PACK_GEN_DIR}/pack_stage2.bin
     COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_GEN_DIR}
-    COMMAND ${PACK_MINGW_GCC} ${PACK_STUB_FLAGS} -Wl,-e,_stub_main -I${PACK_SRC_DIR}
-            -o ${PACK_GEN_DIR}/pack_stub.exe ${PACK_SRC_DIR}/stub.c
-    DEPENDS ${PACK_SRC_DIR}/stub.c ${PACK_SRC_DIR}/model.h
+    COMMAND ${PACK_NASM} -f bin -o ${PACK_GEN_DIR}/pack_stage2.bin ${PACK_SRC_DIR}/stage2.asm
+    DEPENDS ${PACK_SRC_DIR}/stage2.asm
     COMMENT "pack: building the stub (stage 2)"
     VERBATIM)
 add_custom_command(
@@ -40,21 +33,21 @@ add_custom_command(
     COMMENT "pack: building the stub (stage 1)"
     VERBATIM)
 add_custom_command(
-    OUTPUT ${PACK_GEN_DIR}/pack_stub.h ${PACK_GEN_DIR}/pack_stage1.h
-    COMMAND ${CMAKE_COMMAND} -DIN=${PACK_GEN_DIR}/pack_stub.exe -DOUT=${PACK_GEN_DIR}/pack_stub.h
-            -DNAME=pack_stub_exe -P ${PACK_SRC_DIR}/bin2h.cmake
+    OUTPUT ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h
+    COMMAND ${CMAKE_COMMAND} -DIN=${PACK_GEN_DIR}/pack_stage2.bin -DOUT=${PACK_GEN_DIR}/pack_stage2.h
+            -DNAME=pack_stub_bin -P ${PACK_SRC_DIR}/bin2h.cmake
     COMMAND ${CMAKE_COMMAND} -DIN=${PACK_GEN_DIR}/pack_stage1.bin -DOUT=${PACK_GEN_DIR}/pack_stage1.h
             -DNAME=pack_stage1_bin -P ${PACK_SRC_DIR}/bin2h.cmake
-    DEPENDS ${PACK_GEN_DIR}/pack_stub.exe ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/bin2h.cmake
+    DEPENDS ${PACK_GEN_DIR}/pack_stage2.bin ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/bin2h.cmake
     VERBATIM)
 
-add_executable(pack ${PACK_SRC_DIR}/pack.cpp ${PACK_GEN_DIR}/pack_stub.h ${PACK_GEN_DIR}/pack_stage1.h)
+add_executable(pack ${PACK_SRC_DIR}/pack.cpp ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h)
 target_include_directories(pack PRIVATE ${PACK_SRC_DIR} ${PACK_GEN_DIR})
 target_compile_features(pack PRIVATE cxx_std_17)
 target_compile_options(pack PRIVATE -O2 -Wall)
 set_target_properties(pack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-add_executable(pack_unit_tests ${PACK_TEST_DIR}/test_model.cpp ${PACK_GEN_DIR}/pack_stub.h)
+add_executable(pack_unit_tests ${PACK_TEST_DIR}/test_model.cpp ${PACK_GEN_DIR}/pack_stage2.h)
 target_include_directories(pack_unit_tests PRIVATE ${PACK_SRC_DIR} ${PACK_GEN_DIR})
 target_compile_features(pack_unit_tests PRIVATE cxx_std_17)
 target_compile_options(pack_unit_tests PRIVATE -O2)

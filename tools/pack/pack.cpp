@@ -6,8 +6,8 @@
 // Output layout (kkrunchy-like, but W^X sections so that pefile raises no
 // "RWX section" warning):
 //   headers  0x200 bytes in the file, one page in memory
-//   .pack    RX   stage 1 (stage1.asm) | 2-entry kernel32 IAT | stage 2 (stub.c,
-//                 order-0/1 compressed) | metadata | compressed stream; its
+//   .pack    RX   stage 1 (stage1.asm) | 2-entry kernel32 IAT | stage 2 (stage2.asm
+//                 + metadata, order-0/1 compressed) | compressed stream; its
 //                 virtual size reaches up to the original first section
 //   original image: consecutive original sections merged by class into RX
 //                 (code) or RW (data) sections without file data, at their
@@ -25,7 +25,7 @@
 // config each that the search picks at pack time (model.h, codec.h).
 #include "codec.h"
 #include "pack_stage1.h"
-#include "pack_stub.h"
+#include "pack_stage2.h"
 
 #include <algorithm>
 #include <cxxabi.h>
@@ -284,62 +284,10 @@ PE parse_pe(const Bytes &f)
 
 // ------------------------------------------------------------------ the stub
 struct Stub {
-    Bytes flat;                   // sections from the first one, at their RVA offsets
-    uint32_t rva0 = 0;            // RVA of flat[0] in stub.exe
-    uint32_t base = 0;            // ImageBase of stub.exe
+    Bytes flat;                   // nasm flat binary, position-independent
     uint32_t entry = 0;           // offset in flat
-    uint32_t params = 0;          // offset of stub_params in flat
-    std::vector<uint32_t> relocs; // offsets in flat of HIGHLOW fixups
+    uint32_t params = 0;          // offset of the parameter block (its magic) in flat
 };
-
-Stub load_stub(const uint8_t *exe, size_t size, uint32_t magic)
-{
-    Bytes f(exe, exe + size);
-    Stub s;
-    uint32_t lfa = rd32(f, 0x3C), fh = lfa + 4, oh = fh + 20;
-    uint32_t nsec = rd16(f, fh + 2), opt = rd16(f, fh + 16);
-    s.base = rd32(f, oh + 28);
-    uint32_t entry = rd32(f, oh + 16);
-    uint32_t rel_rva = rd32(f, oh + 96 + 8 * 5), rel_size = rd32(f, oh + 100 + 8 * 5);
-    uint32_t end = 0;
-    struct S { uint32_t va, vs, raw, ptr; std::string name; };
-    std::vector<S> ss;
-    for (uint32_t i = 0; i < nsec; i++) {
-        uint32_t o = oh + opt + 40 * i;
-        char nm[9] = {};
-        memcpy(nm, &f[o], 8);
-        S x{rd32(f, o + 12), rd32(f, o + 8), rd32(f, o + 16), rd32(f, o + 20), nm};
-        if (x.name == ".reloc" || x.name == ".idata") continue;
-        ss.push_back(x);
-    }
-    s.rva0 = ss[0].va;
-    for (auto &x : ss) end = std::max(end, x.va + x.vs);
-    s.flat.assign(end - s.rva0, 0);
-    for (auto &x : ss)
-        if (x.raw) memcpy(&s.flat[x.va - s.rva0], &f[x.ptr], std::min(x.raw, x.vs));
-    s.entry = entry - s.rva0;
-    // relocations: need file offsets of .reloc -> map RVA via section table
-    Bytes img(end + 0x1000 > rel_rva + rel_size ? end + 0x1000 : rel_rva + rel_size + 16, 0);
-    for (uint32_t i = 0; i < nsec; i++) {
-        uint32_t o = oh + opt + 40 * i;
-        uint32_t va = rd32(f, o + 12), raw = rd32(f, o + 16), ptr = rd32(f, o + 20), vs = rd32(f, o + 8);
-        if (va + std::min(raw, vs) <= img.size() && raw) memcpy(&img[va], &f[ptr], std::min(raw, vs));
-    }
-    for (uint32_t p = rel_rva; p + 8 <= rel_rva + rel_size;) {
-        uint32_t page = rd32(img, p), bs = rd32(img, p + 4);
-        if (bs < 8) break;
-        for (uint32_t i = 8; i + 2 <= bs; i += 2) {
-            uint32_t e = rd16(img, p + i);
-            if ((e >> 12) == 3) s.relocs.push_back(page + (e & 0xFFF) - s.rva0);
-            else if ((e >> 12) != 0) throw std::runtime_error("stub: unexpected relocation type");
-        }
-        p += bs;
-    }
-    for (size_t i = 0; i + 16 <= s.flat.size(); i += 4)
-        if (rd32(s.flat, i) == magic) { s.params = (uint32_t)i; break; }
-    if (!s.params) throw std::runtime_error("stub: stub_params not found");
-    return s;
-}
 
 // ------------------------------------------------------------------ map file
 struct Sym {
@@ -533,12 +481,23 @@ int pack_exe(const Options &o)
     Bytes file;
     if (!read_file(o.in, file)) refuse("cannot read %s", o.in.c_str());
     PE pe = parse_pe(file);
-    Stub stub = load_stub(pack_stub_exe, sizeof pack_stub_exe, 0x54534B50u);          // stage 2
+    // stage 2 (stage2.asm): flat and position-independent like stage 1; its
+    // parameter block follows 'PKST': stream, model memory, stage 1's block,
+    // then the tables pack copies from model.h (pk_op1, pk_op2, squash knots)
+    Stub stub;
+    stub.flat.assign(pack_stub_bin, pack_stub_bin + sizeof pack_stub_bin);
+    for (size_t i = 0; i + 16 + 128 + 64 + 66 <= stub.flat.size(); i += 4)
+        if (rd32(stub.flat, i) == 0x54534B50u) { stub.params = (uint32_t)i; break; }
+    if (!stub.params) throw std::runtime_error("stage 2: parameter block not found");
     Stub stage1;  // stage 1: flat and position-independent, parameters after 'PKS1'
     stage1.flat.assign(pack_stage1_bin, pack_stage1_bin + sizeof pack_stage1_bin);
     for (size_t i = 0; i + 32 <= stage1.flat.size(); i += 4)
         if (rd32(stage1.flat, i) == 0x31534B50u) { stage1.params = (uint32_t)i; break; }
     if (!stage1.params) throw std::runtime_error("stage 1: parameter block not found");
+    // stage 2 takes the IAT pointer and these strings from stage 1's block
+    if (stage1.flat.size() < stage1.params + 32 + 28 ||
+        memcmp(&stage1.flat[stage1.params + 32], "kernel32.dll\0VirtualProtect\0", 28))
+        throw std::runtime_error("stage 1: parameter block layout");
 
     // ---- the stream: code part (x86-filtered), data part, import names
     struct Seg { uint32_t rva, len; bool code; };
@@ -633,18 +592,19 @@ int pack_exe(const Options &o)
     uint32_t nsec_out = (uint32_t)orig.size() + 2;
     uint32_t hdr_size = align(0x40 + 4 + 20 + 224 + 40 * nsec_out, FA);
 
-    // .pack raw: stage 1 | import table | stage 2 (compressed) | blob
+    // .pack raw: stage 1 | import table | stage 2 + metadata (compressed) | stream
     // .bss: stage 2 (runs there) | stage-1 counters | model memory + history
     Bytes pack = stage1.flat;
     while (pack.size() % 4) pack.push_back(0);
     uint32_t imp_off = (uint32_t)pack.size();
-    // descriptor[2] | ILT[3] | IAT[3] | hint/names | dll name
+    // descriptor[2] | ILT[3] | IAT[3] | hint/names (the DLL name is in stage 1)
     uint32_t ilt_off = imp_off + 40, iat_off = ilt_off + 12, hn_off = iat_off + 12;
-    const char *fn1 = "GetModuleHandleA", *fn2 = "GetProcAddress", *dll = "KERNEL32.dll";
+    const char *fn1 = "GetModuleHandleA", *fn2 = "GetProcAddress";
     uint32_t hn1 = hn_off, hn2 = hn1 + align(2 + (uint32_t)strlen(fn1) + 1, 2);
-    uint32_t dll_off = hn2 + align(2 + (uint32_t)strlen(fn2) + 1, 2);
-    uint32_t imp_end = dll_off + (uint32_t)strlen(dll) + 1;
-    pack.resize(align(imp_end, 4), 0);
+    // the DLL name is stage 1's "kernel32.dll" (checked above)
+    uint32_t dll_off = stage1.params + 32;
+    uint32_t imp_end = hn2 + 2 + (uint32_t)strlen(fn2) + 1;
+    pack.resize(imp_end, 0);  // stage 2 follows, read bytewise
     auto prva = [](uint32_t off) { return 0x1000 + off; };
     wr32(pack, imp_off + 0, prva(ilt_off));
     wr32(pack, imp_off + 12, prva(dll_off));
@@ -655,11 +615,32 @@ int pack_exe(const Options &o)
     wr32(pack, iat_off + 4, prva(hn2));
     memcpy(&pack[hn1 + 2], fn1, strlen(fn1));
     memcpy(&pack[hn2 + 2], fn2, strlen(fn2));
-    memcpy(&pack[dll_off], dll, strlen(dll));
+    // metadata: appended to stage 2 (compressed with it by stage 1, read by
+    // stage2.asm at p_meta): oep, base, size, tbits, origbase, N, nparts,
+    // nseg, nprot, clen, then { len, cfg } per part
+    Bytes meta;
+    uint32_t nprot = (uint32_t)pe.secs.size();
+    put32(meta, pe.base + pe.entry);
+    put32(meta, pe.base + first_rva);
+    put32(meta, pe.size_image - first_rva);
+    put32(meta, tbits);
+    put32(meta, pe.base);
+    put32(meta, pe.size_image);
+    put32(meta, (uint32_t)parts.size());
+    put32(meta, (uint32_t)segs.size());
+    put32(meta, nprot);
+    put32(meta, (uint32_t)comp.size());
+    for (auto &p : parts) {
+        put32(meta, p.len);
+        Bytes c = pk::cfg_bytes(p.cfg);
+        meta.insert(meta.end(), c.begin(), c.end());
+    }
+    Bytes s2 = stub.flat;
+    s2.insert(s2.end(), meta.begin(), meta.end());
     uint32_t s2_off = (uint32_t)pack.size();
     // D must be known before stage 2 is relocated and compressed: budget its raw size
-    uint32_t s2_max = (uint32_t)stub.flat.size() + stub.flat.size() / 8 + 64;
-    uint32_t pack_raw_est = s2_off + s2_max + 11 * 4 + (uint32_t)comp.size() + 64 * 16 + 256;
+    uint32_t s2_max = (uint32_t)s2.size() + (uint32_t)s2.size() / 8 + 64;
+    uint32_t pack_raw_est = s2_off + s2_max + (uint32_t)comp.size() + 64 * 16 + 256;
     uint32_t D = std::max<uint32_t>(0x10000, align(0x1000 + align(pack_raw_est, SA) > first_rva
                                                        ? 0x1000 + align(pack_raw_est, SA) - first_rva : 0,
                                                    0x10000));
@@ -669,21 +650,22 @@ int pack_exe(const Options &o)
     uint32_t nb = pe.base - D;
     uint32_t mem_rva = D + align(pe.size_image, SA);
     uint32_t s2_va = nb + mem_rva;
-    uint32_t tab_va = s2_va + align((uint32_t)stub.flat.size(), SA);
+    uint32_t tab_va = s2_va + align((uint32_t)s2.size(), SA);
     uint32_t model_va = tab_va + align(PK_S1_ENTRIES * 2, SA);
     uint32_t mem_size = align((model_va - s2_va) + pk::mem_size(tbits, total), SA);
     uint32_t size_image = mem_rva + mem_size;
     if ((uint64_t)nb + size_image > 0x7FFF0000ull) refuse("image too large: packed image would exceed 2 GB");
 
-    // stage 2: relocate to its .bss address, fill its parameters, compress
-    Bytes s2 = stub.flat;
-    {
-        uint32_t d2 = s2_va - (stub.base + stub.rva0);
-        for (uint32_t r : stub.relocs) wr32(s2, r, rd32(s2, r) + d2);
-    }
+    // stage 2: fill its parameters (position-independent: no fixups), compress
+    memcpy(&s2[stub.params + 16], pk_op1, sizeof pk_op1);
+    memcpy(&s2[stub.params + 16 + 128], pk_op2, sizeof pk_op2);
+    for (int k = 0; k <= 32; k++) wr16(s2, stub.params + 16 + 128 + 64 + 2 * k, (uint16_t)pk_squash((k - 16) * 128));
     wr32(s2, stub.params + 8, model_va);
-    wr32(s2, stub.params + 12, nb + 0x1000 + iat_off);
-    // the blob follows stage 2; its address depends on the compressed size of
+    // stage 1's parameter block (stage 2 reads the IAT pointer and the two
+    // strings there: stage1.asm keeps p_iat at +20, "kernel32.dll" at +28,
+    // "VirtualProtect" right after it)
+    wr32(s2, stub.params + 12, nb + 0x1000 + stage1.params + 4);
+    // the blob (the compressed stream) follows stage 2; its address depends on the compressed size of
     // stage 2, which depends on that address: iterate until it is stable
     Bytes s2c;
     uint32_t blob_off = s2_off;
@@ -707,7 +689,7 @@ int pack_exe(const Options &o)
         }
         pk_enc_flush(&e);
         buf.resize(e.len);
-        uint32_t nb_off = align(s2_off + (uint32_t)buf.size(), 4);
+        uint32_t nb_off = s2_off + (uint32_t)buf.size();  // the stream is read bytewise
         s2c = buf;
         if (nb_off <= blob_off) break;  // fits: pad up to blob_off
         blob_off = nb_off;
@@ -735,28 +717,6 @@ int pack_exe(const Options &o)
     if (pack.size() > blob_off) throw std::runtime_error("internal error: blob offset");
     pack.resize(blob_off, 0);
 
-    Bytes meta;
-    std::vector<Bytes> cfgs;
-    for (auto &p : parts) cfgs.push_back(pk::cfg_bytes(p.cfg));
-    uint32_t nprot = (uint32_t)pe.secs.size();
-    put32(meta, pe.base + pe.entry);
-    put32(meta, pe.base + first_rva);
-    put32(meta, pe.size_image - first_rva);
-    put32(meta, tbits);
-    put32(meta, pe.base);
-    put32(meta, pe.size_image);
-    put32(meta, (uint32_t)parts.size());
-    put32(meta, (uint32_t)segs.size());
-    put32(meta, nprot);
-    uint32_t coff_pos = (uint32_t)meta.size();
-    put32(meta, 0);  // comp offset
-    put32(meta, (uint32_t)comp.size());
-    for (size_t k = 0; k < parts.size(); k++) {
-        put32(meta, parts[k].len);
-        meta.insert(meta.end(), cfgs[k].begin(), cfgs[k].end());
-    }
-    wr32(meta, coff_pos, (uint32_t)meta.size());
-    pack.insert(pack.end(), meta.begin(), meta.end());
     pack.insert(pack.end(), comp.begin(), comp.end());
     if (pack.size() > pack_raw_est) throw std::runtime_error("internal error: layout estimate");
     uint32_t pack_raw = align((uint32_t)pack.size(), FA);
@@ -858,9 +818,9 @@ int pack_exe(const Options &o)
     P("%-34s %10s\n", "part", "bytes");
     P("%-34s %10u\n", "headers (file)", hdr_size);
     P("%-34s %10zu\n", "stub stage 1 (raw)", stage1.flat.size());
-    P("%-34s %10zu   (%zu bytes unpacked)\n", "stub stage 2 (order-0/1 compressed)", s2c.size(), s2.size());
+    P("%-34s %10zu   (%zu bytes unpacked: %zu code + tables, %zu metadata)\n", "stub stage 2 (order-0/1 compressed)",
+      s2c.size(), s2.size(), stub.flat.size(), meta.size());
     P("%-34s %10u\n", "kernel32 import table (raw)", imp_end - imp_off);
-    P("%-34s %10zu\n", "metadata: header + models (raw)", meta.size());
     P("%-34s %10.1f   (%u bytes unpacked)\n", "segment/protection table (compr.)", tbl_bits / 8, T);
     P("%-34s %10.1f   (%zu bytes unpacked)\n", "code (compressed)", code_bits / 8, code.size());
     P("%-34s %10.1f   (%zu bytes unpacked)\n", "data (compressed)", data_bits / 8, data.size());

@@ -1,13 +1,13 @@
 ; stage1.asm - the first code that runs in a packed intro (nasm, flat binary).
 ;
-; It decodes the stage-2 stub (stub.c: the context-mixing decoder, compiled
-; and relocated by pack for its place in .bss) with the tiny order-0/1 model of
+; It decodes the stage-2 stub (stage2.asm: the context-mixing decoder, flat
+; and position-independent, run in .bss; pack appends the metadata) with the tiny order-0/1 model of
 ; model.h (pk_s1_p / pk_s1_update, coded by pk_dec_bit: this file must decode
 ; exactly what those C functions define), makes it executable, calls it, and
 ; returns into the original entry point with all loader registers restored.
 ; Position-independent, so pack only fills the parameter block at the end.
 ; Written in assembly because the C version of these few lines came to 540
-; bytes; this is about a third of that.
+; bytes; this is about two thirds of that.
 BITS 32
 
 %define F_TAB    0                  ; stack frame while decoding
@@ -57,18 +57,24 @@ start:
     or ebp, -1
     xor ecx, ecx
     inc ecx
-    call getbyte
-    call getbyte
-    call getbyte
-    call getbyte
+    push 4
+    pop eax
+.init:
+    call getbyte                    ; keeps eax
+    dec eax
+    jnz .init
     jmp .test
 .bit:
     mov esi, [esp + F_TAB]
     movzx eax, cl
-    mov di, [esi + eax * 2 + 0x20000] ; order-0 counter t[65536 + c0]
-    add di, [esi + ecx * 2]         ; order-1 counter t[ctx]
-    add di, 4096
-    movzx edi, di
+    lea edi, [esi + eax * 2 + 0x20000] ; order-0 counter t[65536 + c0]
+    lea esi, [esi + ecx * 2]        ; order-1 counter t[ctx]
+    push esi                        ; (the frame is not used until the pops)
+    push edi
+    mov ax, [esi]
+    add ax, [edi]
+    add ax, 4096
+    movzx edi, ax
     shr edi, 1                      ; p = pk_s1_p()
     mov eax, ebp
     sub eax, ebx
@@ -85,13 +91,9 @@ start:
     lea ebx, [eax + 1]              ; y = 0: x1 = xm + 1
     xor eax, eax
 .upd:                               ; pk_s1_update(), eax = y
-    mov esi, [esp + F_TAB]
-    lea esi, [esi + ecx * 2]
+    pop esi
     call count
-    movzx esi, cl
-    add esi, esi
-    add esi, [esp + F_TAB]
-    add esi, 0x20000
+    pop esi
     call count
     shr eax, 1                      ; CF = y
 .shift:
@@ -151,6 +153,8 @@ getbyte:
     ret
 
     align 4, db 0
+; stage2.asm reads p_iat (params + 20) and the two strings (params + 28) too:
+; keep this layout (pack checks the strings)
 magic:  dd 0x31534B50               ; 'PKS1': pack finds the block by this
 params:
 p_comp:  dd 0                       ; compressed stage 2
@@ -159,6 +163,6 @@ p_dst:   dd 0                       ; where stage 2 runs (in .bss)
 p_n:     dd 0
 p_tab:   dd 0                       ; 65536 + 256 zeroed counters
 p_iat:   dd 0                       ; [GetModuleHandleA, GetProcAddress]
-p_entry: dd 0                       ; stage 2 entry (stub_main)
+p_entry: dd 0                       ; stage 2 entry
 s_k32:   db "kernel32.dll", 0
 s_vp:    db "VirtualProtect", 0
