@@ -21,7 +21,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from wine_fixture import wine_env  # noqa: E402
 
 MEAN_BOUND = 12.0       # per channel, 0..255: the scene's mean colour, not its details
-SHOT_AFTER = 6.0        # seconds after the window appears
+SHOT_AFTER = 6.0        # seconds after the window appears, at the earliest
+SHOT_DEADLINE = 60.0    # ... and at the latest
+BLACK = 8.0             # a mean colour below this in every channel: black or the loading bar
 HEADLESS_SPAN = 15.0    # headless instants 0, 0.5, ... up to this (precalc + start-up vary)
 
 
@@ -59,16 +61,24 @@ def main():
     # 1. It runs and shows the scene.
     proc = subprocess.Popen(["wine", exe, "/w"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     window = wait_window(env, proc)[0]
-    time.sleep(SHOT_AFTER)
+    # The first seconds show the loading bar on black; precalc time under Wine varies with the
+    # machine's load, so look every second from SHOT_AFTER on until the scene shows (or time out).
     shot = os.path.join(out, "shot.png")
-    subprocess.run(["import", "-window", window, shot], env=env, check=True)
-    image = np.asarray(Image.open(shot).convert("RGB"), dtype=np.float64)
+    t_window = time.time()
+    time.sleep(SHOT_AFTER)
+    while True:
+        subprocess.run(["import", "-window", window, shot], env=env, check=True)
+        image = np.asarray(Image.open(shot).convert("RGB"), dtype=np.float64)
+        mean = image.reshape(-1, 3).mean(axis=0)
+        if mean.max() >= BLACK or time.time() - t_window > SHOT_DEADLINE:
+            break
+        time.sleep(1)
     h, w = image.shape[:2]
-    mean = image.reshape(-1, 3).mean(axis=0)
-    print(f"screenshot {w}x{h} after {SHOT_AFTER} s: mean colour {np.round(mean, 1)}")
-    if mean.max() < 4:
+    print(f"screenshot {w}x{h} {time.time() - t_window:.1f} s after the window appeared: "
+          f"mean colour {np.round(mean, 1)}")
+    if mean.max() < BLACK:
         proc.kill()
-        sys.exit("FAIL: the window is black")
+        sys.exit(f"FAIL: the window is still black (or only the loading bar) after {SHOT_DEADLINE} s")
     # 2. Escape quits with exit code 0 (right after the screenshot: the intro must still run).
     subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
     subprocess.run(["xdotool", "key", "Escape"], env=env, check=True)
