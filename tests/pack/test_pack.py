@@ -205,7 +205,32 @@ def wine_available():
     return shutil.which("wine") is not None and shutil.which("wineboot") is not None
 
 
-class PackedFixtures(unittest.TestCase):
+def make_wine_env(tmp):
+    """A private 32-bit prefix under `tmp` (console fixtures need no display)."""
+    env = dict(os.environ)
+    env["WINEPREFIX"] = os.path.join(tmp, "prefix")
+    env["WINEARCH"] = "win32"
+    env["WINEDEBUG"] = "-all"
+    env.pop("DISPLAY", None)
+    subprocess.run(["wineboot", "-i"], env=env, capture_output=True, timeout=300)
+    return env
+
+
+class WineRuns:
+    """Mixin: cls.env from make_wine_env (or None), cls.tmp removed at the end."""
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.env:
+            subprocess.run(["wineserver", "-k"], env=cls.env, capture_output=True, timeout=60)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def wine(self, exe):
+        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=120)
+        return r.returncode, r.stdout
+
+
+class PackedFixtures(WineRuns, unittest.TestCase):
     """Pack the fixtures, run packed and unpacked under one private Wine prefix."""
 
     @classmethod
@@ -219,25 +244,7 @@ class PackedFixtures(unittest.TestCase):
             extra = ["--fast"] if name == "fixture" else ["--search", "4"]
             r = run_pack(fixture(name), "-o", out, "--map", fixture(name, ".map"), "--report", rep, *extra)
             cls.results[name] = (r, out, rep)
-        cls.env = None
-        if wine_available():
-            env = dict(os.environ)
-            env["WINEPREFIX"] = os.path.join(cls.tmp, "prefix")
-            env["WINEARCH"] = "win32"
-            env["WINEDEBUG"] = "-all"
-            env.pop("DISPLAY", None)
-            subprocess.run(["wineboot", "-i"], env=env, capture_output=True, timeout=300)
-            cls.env = env
-
-    @classmethod
-    def tearDownClass(cls):
-        if cls.env:
-            subprocess.run(["wineserver", "-k"], env=cls.env, capture_output=True, timeout=60)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def wine(self, exe):
-        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=120)
-        return r.returncode, r.stdout
+        cls.env = make_wine_env(cls.tmp) if wine_available() else None
 
     def test_pack_succeeds_and_headline(self):
         for name in FIXTURE_NAMES:
@@ -332,7 +339,7 @@ class PackedFixtures(unittest.TestCase):
                 self.assertGreater(per_sym, total * 0.8)
 
 
-class StubCorpus(unittest.TestCase):
+class StubCorpus(WineRuns, unittest.TestCase):
     """Stage 2 (stage2.asm) is a hand translation of model.h's decoder: pack
     encodes and verifies with model.h, so any divergence of the asm shows up
     only when the real stub runs.  Pack a corpus of variants of fixture_big
@@ -378,23 +385,7 @@ class StubCorpus(unittest.TestCase):
                 out = os.path.join(cls.tmp, f"{kind}.{mode}.packed.exe")
                 r = run_pack(src, "-o", out, *extra)
                 cls.cases.append((kind, mode, src, out, r))
-        env = dict(os.environ)
-        env["WINEPREFIX"] = os.path.join(cls.tmp, "prefix")
-        env["WINEARCH"] = "win32"
-        env["WINEDEBUG"] = "-all"
-        env.pop("DISPLAY", None)
-        subprocess.run(["wineboot", "-i"], env=env, capture_output=True, timeout=300)
-        cls.env = env
-
-    @classmethod
-    def tearDownClass(cls):
-        if cls.env:
-            subprocess.run(["wineserver", "-k"], env=cls.env, capture_output=True, timeout=60)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def wine(self, exe):
-        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=120)
-        return r.returncode, r.stdout
+        cls.env = make_wine_env(cls.tmp)
 
     def test_stub_decodes_corpus_under_wine(self):
         if not self.env:
