@@ -17,7 +17,7 @@ from wine_fixture import wine_env  # noqa: E402
 import golden  # noqa: E402
 
 MAX_ABS = 64       # a flipped edge pixel may differ a lot ...
-MIN_PSNR = 30.0    # ... but the frame as a whole must agree closely
+MIN_PSNR = 50.0    # ... but the frame as a whole must agree closely (measured: 72-73 dB)
 
 
 def capture(env, exe, t, size, bmp):
