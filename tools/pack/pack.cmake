@@ -18,20 +18,15 @@ set(PACK_GEN_DIR ${CMAKE_BINARY_DIR}/pack_gen)
 # stage 2 (stage2.asm, the decoder) and stage 1 (stage1.asm, which unpacks
 # stage 2): both nasm flat binaries, position-independent, parameters after a
 # magic that pack fills in.
-add_custom_command(
-    OUTPUT ${PACK_GEN_DIR}/pack_stage2.bin
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_GEN_DIR}
-    COMMAND ${PACK_NASM} -f bin -o ${PACK_GEN_DIR}/pack_stage2.bin ${PACK_SRC_DIR}/stage2.asm
-    DEPENDS ${PACK_SRC_DIR}/stage2.asm
-    COMMENT "pack: building the stub (stage 2)"
-    VERBATIM)
-add_custom_command(
-    OUTPUT ${PACK_GEN_DIR}/pack_stage1.bin
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_GEN_DIR}
-    COMMAND ${PACK_NASM} -f bin -o ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/stage1.asm
-    DEPENDS ${PACK_SRC_DIR}/stage1.asm
-    COMMENT "pack: building the stub (stage 1)"
-    VERBATIM)
+foreach(stage stage1 stage2)
+    add_custom_command(
+        OUTPUT ${PACK_GEN_DIR}/pack_${stage}.bin
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_GEN_DIR}
+        COMMAND ${PACK_NASM} -f bin -o ${PACK_GEN_DIR}/pack_${stage}.bin ${PACK_SRC_DIR}/${stage}.asm
+        DEPENDS ${PACK_SRC_DIR}/${stage}.asm
+        COMMENT "pack: building the stub (${stage})"
+        VERBATIM)
+endforeach()
 add_custom_command(
     OUTPUT ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h
     COMMAND ${CMAKE_COMMAND} -DIN=${PACK_GEN_DIR}/pack_stage2.bin -DOUT=${PACK_GEN_DIR}/pack_stage2.h
