@@ -160,13 +160,7 @@ def remove_dead(tu, keep=()):
         before = len(tu.items)
         tu.items = [it for it in tu.items if id(it) not in dead]
         count += before - len(tu.items)
-        for node in list(walk(tu)):
-            if isinstance(node, TranslationUnit):
-                lst = node.items
-            elif isinstance(node, Compound):
-                lst = node.stmts
-            else:
-                continue
+        for lst in statement_lists(tu):
             for i in range(len(lst) - 1, -1, -1):
                 it = lst[i]
                 d = it.decl if isinstance(it, DeclStmt) else it
@@ -208,15 +202,19 @@ def _mergeable(d):
     return True
 
 
-def merge_declarations(tu):
-    n = 0
+def statement_lists(tu):
+    """Every list of declarations/statements in the tree: the file's items and each block's
+    statements (the lists the rewrites edit in place)."""
     for node in list(walk(tu)):
         if isinstance(node, TranslationUnit):
-            lst = node.items
+            yield node.items
         elif isinstance(node, Compound):
-            lst = node.stmts
-        else:
-            continue
+            yield node.stmts
+
+
+def merge_declarations(tu):
+    n = 0
+    for lst in statement_lists(tu):
         i = 0
         while i + 1 < len(lst):
             a, b = lst[i], lst[i + 1]
