@@ -24,6 +24,8 @@
 #define GL_DIAGNOSTICS (!INTRO_SHIP)
 // Extra scenes (the material test grid) for the runner and the test exe, not the compo exe.
 #define EXTRA_SCENES (!INTRO_SHIP)
+// intro::stats() bookkeeping (counts for `intro-headless info` and the tests).
+#define INTRO_STATS (!INTRO_SHIP)
 
 // ---- presentation ----------------------------------------------------------------------------
 #define ASPECT_W 16

@@ -27,6 +27,13 @@ struct State {
 };
 State state;
 
+// Counts for intro::stats(); the compo exe never reads them, so it does not keep them.
+#if INTRO_STATS
+#define STAT(statement) statement
+#else
+#define STAT(statement)
+#endif
+
 bool report(ProgressFn progress, void* user, int stage)
 {
     return !progress || progress(stage, float(stage) / STAGE_COUNT, user);
@@ -35,8 +42,8 @@ bool report(ProgressFn progress, void* user, int stage)
 GpuMesh upload(Mesh& mesh)
 {
     GpuMesh gpu = gpu_mesh_upload(mesh);
-    state.stats.meshes++;
-    state.stats.triangles += mesh.index_count / 3;
+    STAT(state.stats.meshes++);
+    STAT(state.stats.triangles += mesh.index_count / 3);
     mesh_free(mesh);
     return gpu;
 }
@@ -71,7 +78,7 @@ bool build_textures(ProgressFn progress, void* user)
     }
     delete[] maps;
     materials_finish(state.room_materials);
-    state.stats.textures = MATERIAL_COUNT;
+    STAT(state.stats.textures = MATERIAL_COUNT);
 #if EXTRA_SCENES
     if (state.scene == SCENE_MATERIALS) {
         state.grid_materials = materials_create(GRID_TEXTURE_SIZE, GRID * GRID);
@@ -81,7 +88,7 @@ bool build_textures(ProgressFn progress, void* user)
                                           glm::vec3(0.9f, 0.25f, 0.2f), float(row) / (GRID - 1),
                                           float(col) / (GRID - 1));
         materials_finish(state.grid_materials);
-        state.stats.textures += GRID * GRID;
+        STAT(state.stats.textures += GRID * GRID);
     }
 #endif
     return true;
@@ -116,9 +123,9 @@ void build_meshes()
         state.lights[i] = glm::vec4(positions[i], story.light_intensity[i]);
         state.probe_intensity[light_group(i)] += story.light_intensity[i];
     }
-    state.stats.lights = CONTENT_LIGHT_COUNT;
-    state.stats.joints = JOINT_COUNT;
-    state.stats.keyframes = story_keyframe_count();
+    STAT(state.stats.lights = CONTENT_LIGHT_COUNT);
+    STAT(state.stats.joints = JOINT_COUNT);
+    STAT(state.stats.keyframes = story_keyframe_count());
 }
 
 #if EXTRA_SCENES
@@ -149,10 +156,10 @@ bool init(SceneId scene, ProgressFn progress, void* user)
     state.scene = scene;
     if (!report(progress, user, STAGE_TEXTURES)) return false;
     if (!renderer_init() || !ibl_init()) return false;
-    state.stats.shader_bytes = int(sizeof shader_scene_vert + sizeof shader_scene_frag +
-                                   sizeof shader_post_vert + sizeof shader_post_frag +
-                                   sizeof shader_irradiance_comp + sizeof shader_prefilter_comp +
-                                   sizeof shader_brdf_lut_comp - 7);
+    STAT(state.stats.shader_bytes = int(sizeof shader_scene_vert + sizeof shader_scene_frag +
+                                        sizeof shader_post_vert + sizeof shader_post_frag +
+                                        sizeof shader_irradiance_comp + sizeof shader_prefilter_comp +
+                                        sizeof shader_brdf_lut_comp - 7));
     if (!build_textures(progress, user)) return false;
     if (!report(progress, user, STAGE_MESHES)) return false;
     build_meshes();
