@@ -23,7 +23,10 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/src/content/*.cpp
     ${CMAKE_SOURCE_DIR}/src/precompute/*.cpp
     ${CMAKE_SOURCE_DIR}/src/animation/*.cpp
-    ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+    ${CMAKE_SOURCE_DIR}/src/render/*.cpp
+    ${CMAKE_SOURCE_DIR}/src/scenes/*.cpp)
+# The test scenes: compiled only into variants with INTRO_EXTRA_SCENES=1.
+file(GLOB EXTRA_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/scenes/extra/*.cpp)
 # What the exe has instead of a C runtime (platform independent, unit-tested natively).
 file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/runtime/*.cpp)
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS
@@ -49,6 +52,51 @@ function(intro_shader_header dir minified)
         COMMENT "Embedding shaders (${dir})")
 endfunction()
 
+# intro_variant(NAME target KIND win32-exe|library SHADERS minified|readable [SWITCHES ...])
+# The one way a build of the intro is made: the core (plus the test scenes where
+# INTRO_EXTRA_SCENES=1), the embedded shaders in the form asked for, and the switches of
+# src/config.h, each independent. A win32-exe also gets the runtime and the Win32 platform;
+# a library is what the native runner and the tests link.
+function(intro_variant)
+    cmake_parse_arguments(V "" "NAME;KIND;SHADERS" "SWITCHES" ${ARGN})
+    set(gen ${CMAKE_BINARY_DIR}/gen-${V_NAME})
+    if(V_SHADERS STREQUAL "minified")
+        intro_shader_header(${gen} TRUE)
+    elseif(V_SHADERS STREQUAL "readable")
+        intro_shader_header(${gen} FALSE)
+    else()
+        message(FATAL_ERROR "intro_variant(${V_NAME}): SHADERS must be minified or readable")
+    endif()
+    set(sources ${CORE_SOURCES} ${gen}/shaders.h)
+    if("INTRO_EXTRA_SCENES=1" IN_LIST V_SWITCHES)
+        list(APPEND sources ${EXTRA_SCENE_SOURCES})
+    endif()
+    if(V_KIND STREQUAL "win32-exe")
+        add_executable(${V_NAME} WIN32 ${sources} ${RUNTIME_SOURCES}
+            ${CMAKE_SOURCE_DIR}/src/platform/win32/main.cpp
+            ${CMAKE_SOURCE_DIR}/src/platform/win32/crt.cpp)
+        target_include_directories(${V_NAME} PRIVATE ${CMAKE_SOURCE_DIR}/src
+            ${CMAKE_SOURCE_DIR}/shaders ${gen} ${CMAKE_BINARY_DIR}/glm-only)
+        target_compile_definitions(${V_NAME} PRIVATE ${V_SWITCHES})
+        target_compile_options(${V_NAME} PRIVATE ${SIZE_FLAGS})
+        target_link_options(${V_NAME} PRIVATE ${LINK_FLAGS}
+            -Wl,-Map,${INTRO_OUTPUT_DIR}/${V_NAME}.map)
+        target_link_libraries(${V_NAME} PRIVATE kernel32 user32 gdi32 opengl32)
+        set_target_properties(${V_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${INTRO_OUTPUT_DIR})
+    elseif(V_KIND STREQUAL "library")
+        add_library(${V_NAME} STATIC ${sources})
+        target_include_directories(${V_NAME} PUBLIC ${CMAKE_SOURCE_DIR}/src
+            ${CMAKE_SOURCE_DIR}/shaders ${gen})
+        target_compile_definitions(${V_NAME} PUBLIC ${V_SWITCHES})
+        target_compile_options(${V_NAME} PRIVATE ${WARNINGS})
+    else()
+        message(FATAL_ERROR "intro_variant(${V_NAME}): KIND must be win32-exe or library")
+    endif()
+endfunction()
+
+# The switches of the builds that a person or a test reads from (src/config.h).
+set(HOST_SWITCHES INTRO_DIAGNOSTICS=1 INTRO_EXTRA_SCENES=1 INTRO_STATS=1)
+
 if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
     # ==== Win32 exes (configured from the native build, see ExternalProject below) ===========
     if(NOT INTRO_OUTPUT_DIR)
@@ -70,28 +118,9 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
         # The whole stack committed up front: frames are not probed (-mno-stack-arg-probe).
         -Xlinker --stack -Xlinker 0x200000,0x200000)
 
-    function(intro_exe name defines)
-        set(gen ${CMAKE_BINARY_DIR}/gen-${name})
-        list(FIND defines "INTRO_SHIP=1" ship_index)
-        if(ship_index GREATER -1)
-            intro_shader_header(${gen} TRUE)
-        else()
-            intro_shader_header(${gen} FALSE)
-        endif()
-        add_executable(${name} WIN32 ${CORE_SOURCES} ${RUNTIME_SOURCES}
-            ${CMAKE_SOURCE_DIR}/src/platform/win32/main.cpp
-            ${CMAKE_SOURCE_DIR}/src/platform/win32/crt.cpp ${gen}/shaders.h)
-        target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${gen}
-            ${CMAKE_BINARY_DIR}/glm-only)
-        target_compile_definitions(${name} PRIVATE ${defines})
-        target_compile_options(${name} PRIVATE ${SIZE_FLAGS})
-        target_link_options(${name} PRIVATE ${LINK_FLAGS}
-            -Wl,-Map,${INTRO_OUTPUT_DIR}/${name}.map)
-        target_link_libraries(${name} PRIVATE kernel32 user32 gdi32 opengl32)
-        set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${INTRO_OUTPUT_DIR})
-    endfunction()
-    intro_exe(intro-unpacked "INTRO_SHIP=1")
-    intro_exe(intro-test-unpacked "INTRO_CAPTURE=1")
+    # The compo exe, and the same build with /capture: the Wine tests check what the compo runs.
+    intro_variant(NAME intro-unpacked KIND win32-exe SHADERS minified)
+    intro_variant(NAME intro-test-unpacked KIND win32-exe SHADERS minified SWITCHES INTRO_CAPTURE=1)
     return()
 endif()
 
@@ -108,18 +137,11 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(WARNINGS -Wall -Wextra -Wundef -Wno-missing-field-initializers)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The core, once, for the runner and the tests alike (readable shaders, as config.h says for
-# non-ship builds). A second copy with the ship build's minified shaders backs
-# intro-headless-minified, which proves the minifier changes no frame.
-function(intro_core_library name gen_dir minified)
-    intro_shader_header(${gen_dir} ${minified})
-    add_library(${name} STATIC ${CORE_SOURCES} ${gen_dir}/shaders.h)
-    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${gen_dir})
-    target_compile_definitions(${name} PUBLIC INTRO_HEADLESS=1)
-    target_compile_options(${name} PRIVATE ${WARNINGS})
-endfunction()
-intro_core_library(intro_core ${CMAKE_BINARY_DIR}/gen FALSE)
-intro_core_library(intro_core_minified ${CMAKE_BINARY_DIR}/gen-minified TRUE)
+# The core for the runner and the tests (readable shaders, diagnostics, the test scenes), and a
+# second copy with the compo exe's minified shaders behind intro-headless-minified, which
+# proves the minifier changes no frame.
+intro_variant(NAME intro_core KIND library SHADERS readable SWITCHES ${HOST_SWITCHES})
+intro_variant(NAME intro_core_minified KIND library SHADERS minified SWITCHES ${HOST_SWITCHES})
 
 file(GLOB HEADLESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/platform/headless/*.cpp)
 foreach(variant "" "-minified")
@@ -129,15 +151,6 @@ foreach(variant "" "-minified")
         PkgConfig::OSMESA PNG::PNG)
     target_compile_options(intro-headless${variant} PRIVATE ${WARNINGS})
 endforeach()
-
-# Unit tests: the core's helpers and the runtime replacements, against libm. Tests that need GL
-# create a headless context through the runner's back end (tests/unit/gl_context.h).
-file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/*.cpp)
-add_executable(unit-tests ${UNIT_TEST_SOURCES} ${RUNTIME_SOURCES}
-    ${CMAKE_SOURCE_DIR}/src/platform/headless/backend.cpp)
-target_link_libraries(unit-tests PRIVATE intro_core GTest::gtest_main PkgConfig::EGL PkgConfig::OSMESA)
-set_target_properties(unit-tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-gtest_discover_tests(unit-tests DISCOVERY_TIMEOUT 60)
 
 # ---- the Win32 exes: this file again, with the MinGW toolchain -------------------------------
 ExternalProject_Add(win32
@@ -160,5 +173,5 @@ intro_pack(${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro.exe
 intro_pack(${CMAKE_BINARY_DIR}/intro-test-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test.exe
            ${CMAKE_BINARY_DIR}/intro-test-unpacked.map DEPENDS win32)
 
-# ---- tests beyond the unit tests ----------------------------------------------------------------
+# ---- tests: each area registers its own, next to its code (tests/tests.cmake lists them) -----------
 include(${CMAKE_SOURCE_DIR}/tests/tests.cmake)

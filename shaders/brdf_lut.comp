@@ -2,9 +2,10 @@
 // The split-sum BRDF table (eq. 3.2-3.4): x = n.v, y = roughness, both at texel centres
 // ((i + 0.5) / size). red = scale of F0, green = bias; GGX importance sampling, k = r^2 / 2.
 #include "brdf.glsl"
+#include "layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rg16f) uniform writeonly image2D u_out;
-layout(location = 0) uniform int u_samples;
+layout(binding = IMG_IBL_OUT, rg16f) uniform writeonly image2D u_out;
+layout(location = U_BRDF_LUT_SAMPLES) uniform int u_samples;
 
 void main()
 {

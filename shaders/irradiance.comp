@@ -4,12 +4,13 @@
 // Convention: the stored value is E / pi, the cosine-weighted mean radiance, i.e. the radiance a
 // white Lambert surface reflects; the scene multiplies it by kd * albedo with no 1 / pi.
 #include "brdf.glsl"
+#include "layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube u_environment;
-layout(binding = 0, rgba16f) uniform writeonly imageCube u_out;
-layout(location = 0) uniform float u_lod; // environment mip sampled (pre-blurred to the step)
-layout(location = 1) uniform int u_phi_steps;
-layout(location = 2) uniform int u_theta_steps;
+layout(binding = TEX_IBL_ENVIRONMENT) uniform samplerCube u_environment;
+layout(binding = IMG_IBL_OUT, rgba16f) uniform writeonly imageCube u_out;
+layout(location = U_IRRADIANCE_LOD) uniform float u_lod; // environment mip sampled (pre-blurred to the step)
+layout(location = U_IRRADIANCE_PHI_STEPS) uniform int u_phi_steps;
+layout(location = U_IRRADIANCE_THETA_STEPS) uniform int u_theta_steps;
 
 void main()
 {

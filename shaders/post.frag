@@ -1,11 +1,12 @@
 #version 460
+#include "layout.glsl"
 // HDR to display: exposure, then the ACES filmic tone curve (Narkowicz's 2015 fit of the ACES
 // reference rendering transform), then the sRGB transfer function (IEC 61966-2-1, piecewise:
 // linear below 0.0031308, 1.055 x^(1/2.4) - 0.055 above); the framebuffer stores the result.
-layout(location = 0) in vec2 v_uv;
-layout(binding = 0) uniform sampler2D u_hdr;
-layout(location = 0) uniform float u_exposure;
-layout(location = 0) out vec4 out_color;
+layout(location = VARY_SCREEN_UV) in vec2 v_uv;
+layout(binding = TEX_POST_HDR) uniform sampler2D u_hdr;
+layout(location = U_POST_EXPOSURE) uniform float u_exposure;
+layout(location = FRAG_COLOR) out vec4 out_color;
 
 void main()
 {

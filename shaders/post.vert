@@ -1,6 +1,7 @@
 #version 460
+#include "layout.glsl"
 // One triangle that covers the viewport; no vertex buffer needed.
-layout(location = 0) out vec2 v_uv;
+layout(location = VARY_SCREEN_UV) out vec2 v_uv;
 
 void main()
 {

@@ -4,12 +4,13 @@
 // Each sample reads the environment at the mip whose texel matches the sample's solid angle
 // (1 / (N pdf)), so few samples give a smooth result instead of noise.
 #include "brdf.glsl"
+#include "layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube u_environment;
-layout(binding = 0, rgba16f) uniform writeonly imageCube u_out;
-layout(location = 0) uniform float u_roughness;
-layout(location = 1) uniform int u_samples;
-layout(location = 2) uniform float u_environment_size; // face size of the environment's mip 0
+layout(binding = TEX_IBL_ENVIRONMENT) uniform samplerCube u_environment;
+layout(binding = IMG_IBL_OUT, rgba16f) uniform writeonly imageCube u_out;
+layout(location = U_PREFILTER_ROUGHNESS) uniform float u_roughness;
+layout(location = U_PREFILTER_SAMPLES) uniform int u_samples;
+layout(location = U_PREFILTER_ENVIRONMENT_SIZE) uniform float u_environment_size; // face size of the environment's mip 0
 
 void main()
 {

@@ -2,34 +2,35 @@
 // Scene shading: Cook-Torrance with white point lights (inverse-square falloff, summed per
 // light) plus image based lighting from the room's probe (split sum).
 #include "brdf.glsl"
+#include "layout.glsl"
 
-layout(location = 0) in vec3 v_position;
-layout(location = 1) in vec3 v_normal;
-layout(location = 2) in vec3 v_tangent;
-layout(location = 3) in vec2 v_uv;
-layout(location = 4) flat in uint v_material;
+layout(location = VARY_POSITION) in vec3 v_position;
+layout(location = VARY_NORMAL) in vec3 v_normal;
+layout(location = VARY_TANGENT) in vec3 v_tangent;
+layout(location = VARY_UV) in vec2 v_uv;
+layout(location = VARY_MATERIAL) flat in uint v_material;
 
-layout(location = 2) uniform vec3 u_eye;
-layout(location = 3) uniform int u_light_count;
+layout(location = U_SCENE_EYE) uniform vec3 u_eye;
+layout(location = U_SCENE_LIGHT_COUNT) uniform int u_light_count;
 // IBL scale of the room's (x) and the corridor's (y) probe; 0 while rendering the probes.
-layout(location = 4) uniform vec2 u_ibl;
-layout(location = 5) uniform float u_prefilter_lod; // last mip of the pre-filtered maps
-layout(location = 6) uniform float u_probe_split;   // z where the corridor's probe takes over
+layout(location = U_SCENE_IBL) uniform vec2 u_ibl;
+layout(location = U_SCENE_PREFILTER_LOD) uniform float u_prefilter_lod; // last mip of the pre-filtered maps
+layout(location = U_SCENE_PROBE_SPLIT) uniform float u_probe_split;   // z where the corridor's probe takes over
 // xyz = position, w = intensity (from the timeline: lights switch on one by one).
-layout(location = 40) uniform vec4 u_lights[16];
+layout(location = U_SCENE_LIGHTS) uniform vec4 u_lights[LIGHT_MAX];
 
 // Material layers (Vertex.material): albedo (sRGB), surface (r metalness, g roughness,
 // b height), tangent-space normal * 0.5 + 0.5.
-layout(binding = 0) uniform sampler2DArray u_albedo;
-layout(binding = 1) uniform sampler2DArray u_surface;
-layout(binding = 2) uniform sampler2DArray u_normal;
-layout(binding = 3) uniform samplerCube u_irradiance;
-layout(binding = 4) uniform samplerCube u_prefiltered;
-layout(binding = 5) uniform sampler2D u_brdf_lut;
-layout(binding = 6) uniform samplerCube u_corridor_irradiance;
-layout(binding = 7) uniform samplerCube u_corridor_prefiltered;
+layout(binding = TEX_ALBEDO) uniform sampler2DArray u_albedo;
+layout(binding = TEX_SURFACE) uniform sampler2DArray u_surface;
+layout(binding = TEX_NORMAL) uniform sampler2DArray u_normal;
+layout(binding = TEX_IRRADIANCE) uniform samplerCube u_irradiance;
+layout(binding = TEX_PREFILTERED) uniform samplerCube u_prefiltered;
+layout(binding = TEX_BRDF_LUT) uniform sampler2D u_brdf_lut;
+layout(binding = TEX_CORRIDOR_IRRADIANCE) uniform samplerCube u_corridor_irradiance;
+layout(binding = TEX_CORRIDOR_PREFILTERED) uniform samplerCube u_corridor_prefiltered;
 
-layout(location = 0) out vec4 out_color;
+layout(location = FRAG_COLOR) out vec4 out_color;
 
 void main()
 {

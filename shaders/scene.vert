@@ -1,25 +1,26 @@
 #version 460
+#include "layout.glsl"
 // Scene geometry: static room and the skinned robot share this stage.
 // Every uniform and varying has an explicit location so that the minifier may rename them.
 
-layout(location = 0) in vec3 in_position;
-layout(location = 1) in vec3 in_normal;
-layout(location = 2) in vec3 in_tangent;
-layout(location = 3) in vec2 in_uv;
-layout(location = 4) in vec3 in_weights;
-layout(location = 5) in uvec3 in_joints;
-layout(location = 6) in uint in_material;
+layout(location = ATTR_POSITION) in vec3 in_position;
+layout(location = ATTR_NORMAL) in vec3 in_normal;
+layout(location = ATTR_TANGENT) in vec3 in_tangent;
+layout(location = ATTR_UV) in vec2 in_uv;
+layout(location = ATTR_WEIGHTS) in vec3 in_weights;
+layout(location = ATTR_JOINTS) in uvec3 in_joints;
+layout(location = ATTR_MATERIAL) in uint in_material;
 
-layout(location = 0) uniform mat4 u_view_projection;
-layout(location = 1) uniform int u_skinned;
-// Joint matrices (world from bind), uploaded every frame; JOINT_COUNT in rig.h.
-layout(location = 8) uniform mat4 u_joints[23];
+layout(location = U_SCENE_VIEW_PROJECTION) uniform mat4 u_view_projection;
+layout(location = U_SCENE_SKINNED) uniform int u_skinned;
+// Joint matrices (world from bind), uploaded every frame.
+layout(location = U_SCENE_JOINTS) uniform mat4 u_joints[LAYOUT_JOINT_COUNT];
 
-layout(location = 0) out vec3 v_position;
-layout(location = 1) out vec3 v_normal;
-layout(location = 2) out vec3 v_tangent;
-layout(location = 3) out vec2 v_uv;
-layout(location = 4) flat out uint v_material;
+layout(location = VARY_POSITION) out vec3 v_position;
+layout(location = VARY_NORMAL) out vec3 v_normal;
+layout(location = VARY_TANGENT) out vec3 v_tangent;
+layout(location = VARY_UV) out vec2 v_uv;
+layout(location = VARY_MATERIAL) flat out uint v_material;
 
 void main()
 {

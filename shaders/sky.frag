@@ -1,9 +1,10 @@
 #version 460
+#include "layout.glsl"
 // Background of the material scene: the environment cube seen through the camera.
-layout(location = 0) in vec2 v_uv;
-layout(binding = 0) uniform samplerCube u_environment;
-layout(location = 1) uniform mat4 u_inverse_view_projection;
-layout(location = 0) out vec4 out_color;
+layout(location = VARY_SCREEN_UV) in vec2 v_uv;
+layout(binding = TEX_SKY_ENVIRONMENT) uniform samplerCube u_environment;
+layout(location = U_SKY_INVERSE_VIEW_PROJECTION) uniform mat4 u_inverse_view_projection;
+layout(location = FRAG_COLOR) out vec4 out_color;
 
 void main()
 {

@@ -45,7 +45,10 @@ void animation_sample(const Animation& animation, float time, JointPose* pose)
     int lo = 0, hi = n - 1;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
-        if (keys[mid].time <= time) lo = mid; else hi = mid;
+        if (keys[mid].time <= time)
+            lo = mid;
+        else
+            hi = mid;
     }
     const Keyframe* k[4] = {&keys[lo > 0 ? lo - 1 : 0], &keys[lo], &keys[lo + 1],
                             &keys[lo + 2 < n ? lo + 2 : n - 1]};
@@ -76,7 +79,8 @@ static void world_down(const Joint* rig, const JointPose* pose, int joint, const
 {
     for (int j = joint; j != NO_JOINT; j = rig[j].next_sibling) {
         world[j] = parent * joint_local_matrix(pose[j]);
-        if (rig[j].first_child != NO_JOINT) world_down(rig, pose, rig[j].first_child, world[j], world);
+        if (rig[j].first_child != NO_JOINT)
+            world_down(rig, pose, rig[j].first_child, world[j], world);
     }
 }
 
@@ -172,8 +176,10 @@ int animation_decode(const signed char* stream, int count, const JointPose* star
             int mask = (unsigned char)*s++;
             for (int c = 0; c < 6; ++c)
                 if (mask & (1 << c)) {
-                    if (c < 3) position[j][c] = *s++ * ANIM_POSITION_UNIT;
-                    else angles[j][c - 3] = *s++ * (3.14159265f / 128);
+                    if (c < 3)
+                        position[j][c] = *s++ * ANIM_POSITION_UNIT;
+                    else
+                        angles[j][c - 3] = *s++ * (3.14159265f / 128);
                 }
         }
         Keyframe& key = out[k];

@@ -4,7 +4,7 @@
 // whole skeleton's pose.
 #include "animation/story.h"
 #include "animation/walk.h"
-#include "content/content.h"
+#include "content/lights.h"
 #include <string.h>
 
 namespace {
@@ -12,19 +12,22 @@ namespace {
 // ---- the authored keyframes ------------------------------------------------------------------
 // KEY(seconds since the previous keyframe, entries); entry: joint, component mask, values.
 #define KEY(dt, n) (signed char)((dt) / ANIM_TIME_UNIT + 0.5f), n
-#define QUANT(v) (signed char)((v) >= 0 ? (v) + 0.5f : (v) - 0.5f)
-#define P(m) QUANT((m) / ANIM_POSITION_UNIT)
-#define A(deg) QUANT((deg) * 128.f / 180.f) // -180 <= deg < 180
+#define QUANT(v)   (signed char)((v) >= 0 ? (v) + 0.5f : (v)-0.5f)
+#define P(m)       QUANT((m) / ANIM_POSITION_UNIT)
+#define A(deg)     QUANT((deg)*128.f / 180.f) // -180 <= deg < 180
 enum { PX = 1, PY = 2, PZ = 4, RX = 8, RY = 16, RZ = 32 };
 // The camera rig: the pivot (position relative to the robot's eyes, yaw), the camera on it
 // (height and distance from the pivot in the pivot's frame, pitch). Yaw 0: the camera in front of
 // the robot looking back at it (-z); yaw -180: behind, looking down the corridor (+z).
 #define PIVOT(y, z, yaw) J_CAMERA_PIVOT, PY | PZ | RY, P(y), P(z), A(yaw)
 #define CAM(h, r, pitch) J_CAMERA, PY | PZ | RX, P(h), P(r), A(pitch)
-#define PIVOT_YAW(yaw) J_CAMERA_PIVOT, RY, A(yaw)
-#define EYE_Y 1.92f // only to write orbit centres in world heights: pivot y = world y - EYE_Y
-#define EYE_Z 0.15f
+#define PIVOT_YAW(yaw)   J_CAMERA_PIVOT, RY, A(yaw)
+// The pivot rides on the robot's eyes: an orbit centre at world height y is pivot y = y - EYE_Y.
+#define EYE_Y RIG_EYE_Y
+#define EYE_Z RIG_EYE_Z
 
+// Laid out by hand, a keyframe per line:
+// clang-format off
 const signed char authored[] = {
     // Orbit: 405 degrees around the robot, the centre rising from its feet to its head.
     KEY(0, 2), PIVOT(0.30f - EYE_Y, -EYE_Z, -45), CAM(0.15f, 2.4f, -4),
@@ -66,18 +69,18 @@ const signed char authored[] = {
     KEY(2.5f, 2), PIVOT(0, 0, -180), CAM(0, 0, 0),
     KEY(10.5f, 0),
 };
+// clang-format on
 
 // The walk: starts at 36 s, 67 steps of 0.6 s (100 steps a minute), a foot travels 0.9 m per
 // swing (0.75 m/s), keys every 0.1 s, swings of 0.4 s.
 const Walk WALK = {36.f, 67, 0.6f, 0.9f, 6, 4, 0.12f, 0.085f, 0.015f, 0.8f};
 
 const float DURATION = 80.f;
-const float LIGHTS_START = 23.f, LIGHT_STEP = 1.f;
 
 const StoryBeat beats[] = {
-    {"orbit_low", 2.f},        {"orbit_high", 14.f},       {"robot_view_dark", 22.f},
-    {"robot_view_lit", 34.f},  {"walk_tilt_down", 38.5f},  {"walk_from_above", 46.f},
-    {"legs_orbit", 57.5f},     {"final_view", 79.f},
+    {"orbit_low", 2.f},       {"orbit_high", 14.f},      {"robot_view_dark", 22.f},
+    {"robot_view_lit", 34.f}, {"walk_tilt_down", 38.5f}, {"walk_from_above", 46.f},
+    {"legs_orbit", 57.5f},    {"final_view", 79.f},
 };
 
 Animation story; // zero until built (POD: no constructor runs)
@@ -106,7 +109,7 @@ void build()
         times[n++] = t;
     }
 
-    glm::vec3 eye = content_robot_eye();
+    glm::vec3 eye = rig_eye();
     story.duration = DURATION;
     story.keyframe_count = n;
     story.keyframes = new Keyframe[n];
@@ -116,13 +119,14 @@ void build()
         animation_sample(track, key.time, key.pose);
         walk_pose(WALK, key.time, key.pose);
         // The camera pivot rides along with the robot's eyes.
-        key.pose[J_CAMERA_PIVOT].position += eye + key.pose[J_ROOT].position - bind[J_ROOT].position;
+        key.pose[J_CAMERA_PIVOT].position +=
+            eye + key.pose[J_ROOT].position - bind[J_ROOT].position;
     }
     delete[] times;
     delete[] track.keyframes;
 }
 
-}  // namespace
+} // namespace
 
 const Animation& story_animation()
 {
@@ -139,13 +143,6 @@ int story_beats(const StoryBeat** out)
 {
     *out = beats;
     return int(sizeof beats / sizeof beats[0]);
-}
-
-float story_light_on_time(int light)
-{
-    if (light < ROOM_LIGHT_COUNT) return 0;
-    if (light >= CONTENT_LIGHT_COUNT) return -1;
-    return LIGHTS_START + LIGHT_STEP * (light - ROOM_LIGHT_COUNT);
 }
 
 void story_pose(float time, JointPose* pose)
@@ -179,13 +176,6 @@ void story_evaluate(float time, StoryFrame& frame)
     frame.view[3] = glm::vec4(-(inverse_rotation * frame.eye), 1);
     frame.fov_y = STORY_FOV_Y;
 
-    for (int i = 0; i < LIGHT_MAX; ++i) {
-        float on = story_light_on_time(i);
-        float level = 0;
-        if (on == 0) level = STORY_ROOM_LIGHT;
-        else if (on > 0 && time > on)
-            level = time - on >= STORY_LIGHT_RAMP ? STORY_LIGHT_ON
-                                                   : STORY_LIGHT_ON * (time - on) / STORY_LIGHT_RAMP;
-        frame.light_intensity[i] = level;
-    }
+    const Light* lights = light_table();
+    for (int i = 0; i < LIGHT_COUNT; ++i) frame.light_intensity[i] = light_level(lights[i], time);
 }

@@ -8,15 +8,14 @@
 #include <glm/glm.hpp>
 #include "animation/animation.h"
 #include "animation/rig.h"
-
-const int LIGHT_MAX = 16;
+#include "content/lights.h"
 
 struct StoryFrame {
-    glm::vec3 eye;          // camera position
-    glm::mat4 view;         // world to camera
-    float fov_y;            // radians
-    float light_intensity[LIGHT_MAX];
-    glm::mat4 joints[JOINT_COUNT]; // skinning matrices: world from bind pose
+    glm::vec3 eye;                    // camera position
+    glm::mat4 view;                   // world to camera
+    float fov_y;                      // radians
+    float light_intensity[LIGHT_MAX]; // the light table's lights at this instant (LIGHT_COUNT)
+    glm::mat4 joints[JOINT_COUNT];    // skinning matrices: world from bind pose
 };
 
 float story_duration();
@@ -38,16 +37,8 @@ struct StoryBeat {
 // The story's beats in time order; returns the count.
 int story_beats(const StoryBeat** beats);
 
-// Light levels (StoryFrame.light_intensity, content_lights order: room lights first, then the
-// corridor near to far). Room lights glow at STORY_ROOM_LIGHT from the start; corridor light k
-// switches on at story_light_on_time, rising to STORY_LIGHT_ON in STORY_LIGHT_RAMP seconds.
-const float STORY_ROOM_LIGHT = 5.f;
-const float STORY_LIGHT_ON = 12.f;
-const float STORY_LIGHT_RAMP = 0.2f;
-float story_light_on_time(int light); // 0 for room lights, -1 past the content's lights
-
 // The camera: the world matrix of J_CAMERA (looking down its local -z, y up). The pivot's
-// keyframed position is relative to the robot's eyes (content_robot_eye, carried along by the
+// keyframed position is relative to the robot's eyes (rig_eye(), carried along by the
 // pelvis during the walk), so at offset zero the camera is exactly in the robot's view.
 glm::mat4 story_camera_matrix(const glm::mat4* world);
 const float STORY_FOV_Y = 1.0f;

@@ -2,8 +2,16 @@
 #include <math.h>
 
 static const float PI = 3.14159265f;
-static const float THIGH = 0.42f, SHIN = 0.43f; // rig: hip -> knee, knee -> ankle
-static const float HIP_X = 0.12f, HIP_Y = -0.05f, ANKLE_Y = 0.10f, PELVIS_Y = 1.0f;
+// The leg's measures, from the rig (whole centimetres, see RIG_TABLE).
+static constexpr int cm_x(int joint) { return RIG_TABLE[joint][1]; }
+static constexpr int cm_y(int joint) { return RIG_TABLE[joint][2]; }
+static const float THIGH = rig_cm(-(cm_y(J_KNEE_HELPER_L) + cm_y(J_KNEE_L))); // hip -> knee
+static const float SHIN = rig_cm(-cm_y(J_ANKLE_L));                           // knee -> ankle
+static const float HIP_X = rig_cm(cm_x(J_HIP_L)), HIP_Y = rig_cm(cm_y(J_HIP_L));
+static const float PELVIS_Y = rig_cm(cm_y(J_ROOT));
+// The ankle's height above the floor in bind pose (the sole stands on y = 0).
+static const float ANKLE_Y =
+    rig_cm(cm_y(J_ROOT) + cm_y(J_HIP_L) + cm_y(J_KNEE_HELPER_L) + cm_y(J_KNEE_L) + cm_y(J_ANKLE_L));
 
 static float smooth(float x)
 {
@@ -48,10 +56,7 @@ static float plant_z(const Walk& w, int step)
     return walk_root_z(w, 0.5f * (a + b));
 }
 
-int walk_key_count(const Walk& w)
-{
-    return (w.steps + 2) * w.keys_per_step + 1;
-}
+int walk_key_count(const Walk& w) { return (w.steps + 2) * w.keys_per_step + 1; }
 
 float walk_key_time(const Walk& w, int key) { return walk_begin(w) + key * key_step(w); }
 
@@ -93,7 +98,6 @@ bool walk_pose(const Walk& w, float t, JointPose* pose)
     pose[J_ROOT].rotation = glm::quat(1, 0, 0, 0);
 
     for (int side = 0; side < 2; ++side) {
-        int o = side * 4; // right joints follow the left ones by 4 ids
         float u = 0;
         bool planted;
         glm::vec3 ankle = walk_ankle_target(w, side, t, &planted);
@@ -112,19 +116,22 @@ bool walk_pose(const Walk& w, float t, JointPose* pose)
         float inner = acosf(clamp1((THIGH * THIGH + SHIN * SHIN - d * d) / (2 * THIGH * SHIN)));
         float bend = PI - inner;
         float hip_pitch = -(phi + alpha);
-        pose[J_HIP_L + o].rotation = pitch(hip_pitch);
-        pose[J_KNEE_HELPER_L + o].rotation = pitch(0.5f * bend); // the helper takes half
-        pose[J_KNEE_L + o].rotation = pitch(0.5f * bend);
+        pose[rig_side(J_HIP_L, side)].rotation = pitch(hip_pitch);
+        pose[rig_side(J_KNEE_HELPER_L, side)].rotation =
+            pitch(0.5f * bend); // the helper takes half
+        pose[rig_side(J_KNEE_L, side)].rotation = pitch(0.5f * bend);
         // The foot stays level with the floor; during the swing the toe dips a little.
-        pose[J_ANKLE_L + o].rotation = pitch(-(hip_pitch + bend) + 0.25f * sinf(PI * u));
+        pose[rig_side(J_ANKLE_L, side)].rotation =
+            pitch(-(hip_pitch + bend) + 0.25f * sinf(PI * u));
 
         // The arm of this side swings against this side's leg; the elbow bends more forward.
         float arm = -w.arm_swing * hip_pitch;
         float elbow = -c * (0.2f + 0.35f * (arm < 0 ? -arm : 0));
         float out = side ? -0.06f : 0.06f; // away from the body
-        pose[J_SHOULDER_L + o].rotation = pitch(arm) * glm::angleAxis(c * out, glm::vec3(0, 0, 1));
-        pose[J_ELBOW_HELPER_L + o].rotation = pitch(0.5f * elbow);
-        pose[J_ELBOW_L + o].rotation = pitch(0.5f * elbow);
+        pose[rig_side(J_SHOULDER_L, side)].rotation =
+            pitch(arm) * glm::angleAxis(c * out, glm::vec3(0, 0, 1));
+        pose[rig_side(J_ELBOW_HELPER_L, side)].rotation = pitch(0.5f * elbow);
+        pose[rig_side(J_ELBOW_L, side)].rotation = pitch(0.5f * elbow);
     }
     return true;
 }

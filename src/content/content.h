@@ -30,8 +30,8 @@ struct Rng {
     unsigned state;
 };
 void rng_seed(Rng& rng, unsigned seed);
-unsigned rng_next(Rng& rng);  // xorshift32 step
-float rng_float(Rng& rng);    // [0, 1), 24 bits
+unsigned rng_next(Rng& rng);   // xorshift32 step
+float rng_float(Rng& rng);     // [0, 1), 24 bits
 unsigned hash_u32(unsigned x); // integer mixing hash (for lattice noise, per-brick colours)
 
 // ---- textures --------------------------------------------------------------------------------
@@ -52,7 +52,7 @@ void height_to_normal_map(const float* height, int size, float strength, unsigne
 
 // The tread-plate pattern's period in texels, and the mortar geometry of the bricks (texels).
 #define TREAD_PERIOD (TEXTURE_SIZE / 8)
-#define BRICK_WIDTH (TEXTURE_SIZE / 4)
+#define BRICK_WIDTH  (TEXTURE_SIZE / 4)
 #define BRICK_HEIGHT (TEXTURE_SIZE / 16)
 
 // ---- geometry helpers --------------------------------------------------------------------------
@@ -95,6 +95,10 @@ float sweep_angle(int point, int points, float chamfer);
 // Returns the index of the first vertex it added.
 int sweep_generate(Mesh& mesh, const SweepDesc& desc);
 
+// A UV sphere (rings x segments quads), tangent along +u (east), static skinning.
+void mesh_add_sphere(Mesh& mesh, glm::vec3 center, float radius, int rings, int segments,
+                     unsigned char material);
+
 // A box with bevelled edges (hand-made bodies, crates): `half` extents at the bottom, the top's
 // x and z halves scaled by top_x, top_z (a tapered block). Main faces get UVs fitted to
 // [0, main_u] x [0, 1], bevel faces to [main_u, 1] x [0, 1]; main_u < 0: every face gets
@@ -134,16 +138,13 @@ int lsystem_bodies(const char* symbols, Body* out, int capacity);
 // Builds the robot in bind pose (world space, standing on y = 0, facing +z, about 2 m tall) as
 // one skinned mesh: up to 3 joints per vertex, weights summing to one.
 void content_build_robot(Mesh& mesh);
-// Where the robot's eyes are in bind pose (in front of the visor, head joint's frame = world).
-glm::vec3 content_robot_eye();
+// (Where its eyes are: rig_eye(), animation/rig.h.)
 
 // ---- the room --------------------------------------------------------------------------------
 // Room (x, z in [-4, 4], 4 m high) opening at z = 4 into a corridor 2.5 m wide, 3 m high, to z = 54.
 // Static: weights (1, 0, 0), joints 0 (draw with identity joint matrices).
 void content_build_room(Mesh& mesh);
-// Light positions in switch-on order (room, then corridor near to far); returns the count
-// (CONTENT_LIGHT_COUNT). `positions` holds at least CONTENT_LIGHT_COUNT entries.
-int content_lights(glm::vec3* positions);
+// The lights hang in it: content/lights.h.
 
 struct ContentInfo {
     int textures, meshes, bodies, triangles, joints, lsystem_symbols, generator_bytes;

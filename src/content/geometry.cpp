@@ -18,10 +18,7 @@ unsigned rng_next(Rng& rng)
     return rng.state = x;
 }
 
-float rng_float(Rng& rng)
-{
-    return (rng_next(rng) >> 8) * (1.0f / 16777216.0f);
-}
+float rng_float(Rng& rng) { return (rng_next(rng) >> 8) * (1.0f / 16777216.0f); }
 
 unsigned hash_u32(unsigned x)
 {
@@ -103,7 +100,8 @@ int sweep_generate(Mesh& mesh, const SweepDesc& d)
     // Phase 1: the points. Texture v follows the profile's length so texels keep their shape.
     float length = 0;
     for (int r = 1; r < d.rings; ++r)
-        length += glm::length(glm::vec2(d.heights[r] - d.heights[r - 1], d.radii[r] - d.radii[r - 1]));
+        length +=
+            glm::length(glm::vec2(d.heights[r] - d.heights[r - 1], d.radii[r] - d.radii[r - 1]));
     float along = 0;
     int per_ring = d.smooth ? d.points + 1 : 2 * d.points;
     for (int r = 0; r < d.rings; ++r) {
@@ -239,4 +237,30 @@ void content_add_block(Mesh& mesh, glm::vec3 center, glm::vec3 half, float top_x
         }
     }
     for (int c = 0; c < 8; ++c) add_polygon(mesh, pt[c], 3, center, bu0, bu1, material);
+}
+
+void mesh_add_sphere(Mesh& mesh, glm::vec3 center, float radius, int rings, int segments,
+                     unsigned char material)
+{
+    int first = mesh.vertex_count;
+    for (int i = 0; i <= rings; ++i) {
+        float theta = 3.14159265f * i / rings; // from the north pole
+        for (int j = 0; j <= segments; ++j) {
+            float phi = 6.2831853f * j / segments;
+            Vertex v = {};
+            v.normal = glm::vec3(sinf(theta) * cosf(phi), cosf(theta), -sinf(theta) * sinf(phi));
+            v.position = center + radius * v.normal;
+            v.tangent = glm::vec3(-sinf(phi), 0, -cosf(phi)); // d position / d phi
+            v.uv = glm::vec2(float(j) / segments, 1 - float(i) / rings);
+            v.weights = glm::vec3(1, 0, 0);
+            v.material = material;
+            mesh_add_vertex(mesh, v);
+        }
+    }
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            unsigned a = first + i * (segments + 1) + j, b = a + segments + 1;
+            mesh_add_triangle(mesh, a, b, a + 1);
+            mesh_add_triangle(mesh, a + 1, b, b + 1);
+        }
 }

@@ -52,7 +52,7 @@ int lsystem_expand(const char* axiom, const LRule* rules, int rule_count, int st
 // Robot, Trunk, head (K), Arm, hand (M), finGers, Leg, Foot. Lower case: bodies (parts below).
 const char ROBOT_AXIOM[] = "R";
 const LRule ROBOT_RULES[] = {
-    {'R', "pT[L][|L]"}, {'T', "sc[A][|A]K"}, {'K', "nhv"}, {'A', "ouefM"},
+    {'R', "pT[L][|L]"}, {'T', "sc[A][|A]K"}, {'K', "nhv"},   {'A', "ouefM"},
     {'M', "wqG"},       {'G', "ggg"},        {'L', "itkbF"}, {'F', "dy"},
 };
 const int ROBOT_RULE_COUNT = sizeof ROBOT_RULES / sizeof ROBOT_RULES[0];
@@ -70,6 +70,8 @@ struct Part {
 };
 
 #define NJ NO_JOINT
+// Laid out by hand, a part per line:
+// clang-format off
 static const Part parts[] = {
     {'p', BODY_BLOCK, J_ROOT, MAT_ROBOT_PAINT, NJ, {0, 970, 0, 175, 90, 115, 85, 90, 25, 0}},
     {'s', BODY_SWEEP, J_SPINE, MAT_ROBOT_METAL, NJ, {12, 35, 120, 80, 0, 0, 0, 6}},
@@ -91,6 +93,7 @@ static const Part parts[] = {
     {'d', BODY_BLOCK, J_ANKLE_L, MAT_ROBOT_PAINT, NJ, {120, 60, 40, 65, 60, 120, 80, 75, 15, 0}},
     {'y', BODY_BLOCK, J_ANKLE_L, MAT_ROBOT_RUBBER, NJ, {120, 30, 175, 60, 30, 30, 100, 100, 10, 0}},
 };
+// clang-format on
 #undef NJ
 static const int PART_COUNT = sizeof parts / sizeof parts[0];
 
@@ -106,13 +109,6 @@ static const unsigned char rings[][2] = {
     {46, 45},   {49, 70},   {53, 78},   {57, 70},   {60, 45},               // k: knee
     {12, 40},   {16, 62},   {40, 70},   {48, 62},   {51, 50},               // b: shin
 };
-
-// Right-side limb joints follow the left ones by 4 ids in JointId.
-static int mirror_joint(int j)
-{
-    if ((j >= J_SHOULDER_L && j <= J_WRIST_L) || (j >= J_HIP_L && j <= J_ANKLE_L)) return j + 4;
-    return j;
-}
 
 int lsystem_bodies(const char* s, Body* out, int capacity)
 {
@@ -141,7 +137,7 @@ int lsystem_bodies(const char* s, Body* out, int capacity)
                     b.part = (unsigned char)p;
                     b.kind = parts[p].kind;
                     int j = parts[p].joint;
-                    if (st.right) j = mirror_joint(j);
+                    if (st.right) j = rig_side(j, 1);
                     b.joint = (unsigned char)j;
                     b.right = st.right;
                     b.index = st.count;
@@ -190,8 +186,10 @@ void content_build_robot(Mesh& mesh)
                 heights[r] = rings[v[6] + r][0] * 0.01f;
                 radii[r] = rings[v[6] + r][1] * 0.001f;
             }
-            SweepDesc d = {v[0], v[7], heights, radii, v[1] * 0.01f, v[2] * 0.01f, v[3] * 0.01f,
-                           glm::vec3(v[4], 0, v[5]) * 0.001f, p.material, false};
+            SweepDesc d = {
+                v[0],         v[7],         heights,      radii,
+                v[1] * 0.01f, v[2] * 0.01f, v[3] * 0.01f, glm::vec3(v[4], 0, v[5]) * 0.001f,
+                p.material,   false};
             sweep_generate(mesh, d);
         } else {
             glm::vec3 c = glm::vec3(v[0], v[1], v[2] + v[9] * body.index) * 0.001f;
@@ -209,7 +207,7 @@ void content_build_robot(Mesh& mesh)
                 w[0] = glm::max(t, 0.f), w[1] = 1 - fabsf(t), w[2] = glm::max(-t, 0.f);
             }
             if (body.right) {
-                for (int k = 0; k < 3; ++k) ids[k] = mirror_joint(ids[k]);
+                for (int k = 0; k < 3; ++k) ids[k] = rig_side(ids[k], 1);
                 x.position.x = -x.position.x;
                 x.normal.x = -x.normal.x;
                 x.tangent.x = -x.tangent.x;
@@ -223,11 +221,6 @@ void content_build_robot(Mesh& mesh)
                 mesh.indices[i + 2] = t;
             }
     }
-}
-
-glm::vec3 content_robot_eye()
-{
-    return glm::vec3(0, 1.92f, 0.15f);
 }
 
 int robot_table_bytes()

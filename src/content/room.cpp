@@ -2,12 +2,13 @@
 // thesis lacked (chapter 5): crates, pipes from the sweep generator, a doorway frame and the
 // light fittings. Metres, y up, floor at y = 0; the robot stands at the origin facing +z.
 #include "content/content.h"
+#include "content/lights.h"
+#include "content/room_dimensions.h"
 #include <math.h>
 #include <string.h>
 
-static const float ROOM = 4.0f, ROOM_H = 4.0f;        // room half size, height
-static const float CW = 1.25f, CH = 3.0f, CEND = 54.0f; // corridor half width, height, end
-static const float LAMP_Z0 = 7.0f, LAMP_STEP = 5.0f;   // corridor lamps from near to far
+static const float ROOM = ROOM_HALF;
+static const float CW = CORRIDOR_HALF_W, CH = CORRIDOR_H, CEND = CORRIDOR_END;
 
 // A vertical wall from a to b (x, z), y0..y1, facing (b - a) x up.
 static void wall(Mesh& m, float ax, float az, float bx, float bz, float y0, float y1)
@@ -35,7 +36,8 @@ static void pipe(Mesh& m, glm::vec3 from, glm::vec3 to, float radius, float spac
     for (int i = first; i < m.vertex_count; ++i) m.vertices[i].uv.y *= length / 0.5f;
     // Basis with the pipe's axis as y.
     glm::vec3 y = (to - from) / length;
-    glm::vec3 x = glm::normalize(glm::cross(fabsf(y.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), y));
+    glm::vec3 x =
+        glm::normalize(glm::cross(fabsf(y.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), y));
     mesh_transform(m, first, glm::mat3(x, y, glm::cross(x, y)), from);
 }
 
@@ -51,14 +53,14 @@ static void crate(Mesh& m, float x, float base, float z, float h, float angle)
 void content_build_room(Mesh& m)
 {
     // Floor (+y) and ceiling (-y) of the room and of the corridor: tread plate.
-    mesh_add_quad(m, glm::vec3(-ROOM, 0, -ROOM), glm::vec3(0, 0, 2 * ROOM), glm::vec3(2 * ROOM, 0, 0),
-                  TREAD_UV_SCALE, MAT_TREAD_PLATE);
+    mesh_add_quad(m, glm::vec3(-ROOM, 0, -ROOM), glm::vec3(0, 0, 2 * ROOM),
+                  glm::vec3(2 * ROOM, 0, 0), TREAD_UV_SCALE, MAT_TREAD_PLATE);
     mesh_add_quad(m, glm::vec3(-ROOM, ROOM_H, -ROOM), glm::vec3(2 * ROOM, 0, 0),
                   glm::vec3(0, 0, 2 * ROOM), TREAD_UV_SCALE, MAT_TREAD_PLATE);
     mesh_add_quad(m, glm::vec3(-CW, 0, ROOM), glm::vec3(0, 0, CEND - ROOM), glm::vec3(2 * CW, 0, 0),
                   TREAD_UV_SCALE, MAT_TREAD_PLATE);
-    mesh_add_quad(m, glm::vec3(-CW, CH, ROOM), glm::vec3(2 * CW, 0, 0), glm::vec3(0, 0, CEND - ROOM),
-                  TREAD_UV_SCALE, MAT_TREAD_PLATE);
+    mesh_add_quad(m, glm::vec3(-CW, CH, ROOM), glm::vec3(2 * CW, 0, 0),
+                  glm::vec3(0, 0, CEND - ROOM), TREAD_UV_SCALE, MAT_TREAD_PLATE);
     // Brick walls, all facing in; the front wall (z = 4) leaves the corridor's mouth open.
     wall(m, -ROOM, -ROOM, ROOM, -ROOM, 0, ROOM_H);
     wall(m, -ROOM, ROOM, -ROOM, -ROOM, 0, ROOM_H);
@@ -71,8 +73,8 @@ void content_build_room(Mesh& m)
     wall(m, CW, CEND, -CW, CEND, 0, CH);
     // Doorway frame at the corridor's mouth: two posts and a lintel, hazard stripes (world UVs).
     for (int s = -1; s <= 1; s += 2)
-        content_add_block(m, glm::vec3(s * (CW - 0.1f), CH * 0.5f, ROOM), glm::vec3(0.12f, CH * 0.5f, 0.15f),
-                          1, 1, 0.02f, -1.0f, MAT_FRAME);
+        content_add_block(m, glm::vec3(s * (CW - 0.1f), CH * 0.5f, ROOM),
+                          glm::vec3(0.12f, CH * 0.5f, 0.15f), 1, 1, 0.02f, -1.0f, MAT_FRAME);
     content_add_block(m, glm::vec3(0, CH - 0.12f, ROOM), glm::vec3(CW + 0.02f, 0.12f, 0.15f), 1, 1,
                       0.02f, -1.0f, MAT_FRAME);
     // Pipes: two risers in the room's corners, one along the back wall, two down the corridor.
@@ -89,25 +91,14 @@ void content_build_room(Mesh& m)
     crate(m, 3.0f, 0, 2.4f, 0.45f, 0.17f);
     crate(m, 3.15f, 0, 1.35f, 0.3f, -0.3f);
     // Light fittings: bright diffusers on the ceiling, above each point light.
-    glm::vec3 lights[CONTENT_LIGHT_COUNT];
-    content_lights(lights);
-    for (int i = 0; i < CONTENT_LIGHT_COUNT; ++i) {
-        bool room = i < ROOM_LIGHT_COUNT;
+    const Light* lights = light_table();
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        bool room = lights[i].fixture == FIXTURE_ROOM_PANEL;
         float top = room ? ROOM_H : CH;
         glm::vec3 half = room ? glm::vec3(0.6f, 0.05f, 0.15f) : glm::vec3(0.3f, 0.04f, 0.12f);
-        content_add_block(m, glm::vec3(lights[i].x, top - half.y, lights[i].z), half, 1, 1, 0.01f, 1,
-                          MAT_LAMP);
+        glm::vec3 at = lights[i].position;
+        content_add_block(m, glm::vec3(at.x, top - half.y, at.z), half, 1, 1, 0.01f, 1, MAT_LAMP);
     }
-}
-
-int content_lights(glm::vec3* positions)
-{
-    int n = 0;
-    positions[n++] = glm::vec3(0, ROOM_H - 0.25f, -1.5f); // room: behind the robot first
-    positions[n++] = glm::vec3(0, ROOM_H - 0.25f, 1.5f);
-    for (int i = 0; i < CORRIDOR_LIGHT_COUNT; ++i)
-        positions[n++] = glm::vec3(0, CH - 0.2f, LAMP_Z0 + LAMP_STEP * i);
-    return n;
 }
 
 int robot_table_bytes();

@@ -14,8 +14,12 @@
 namespace {
 
 struct Planes {
-    float* r; float* g; float* b;
-    float* metal; float* rough; float* height;
+    float* r;
+    float* g;
+    float* b;
+    float* metal;
+    float* rough;
+    float* height;
 };
 
 inline int wrap(int i) { return i & (N - 1); }
@@ -56,14 +60,10 @@ float fbm(float u, float v, int period, int octaves, unsigned seed)
     return sum / total;
 }
 
-void set_rgb(Planes& p, int i, float r, float g, float b)
-{
-    p.r[i] = r, p.g[i] = g, p.b[i] = b;
-}
+void set_rgb(Planes& p, int i, float r, float g, float b) { p.r[i] = r, p.g[i] = g, p.b[i] = b; }
 
 // Thin anti-aliased line segments (scratches): `amount` added to the plane along each one.
-void scratches(float* plane, Rng& rng, int count, float max_length, float amount,
-               const float* mask)
+void scratches(float* plane, Rng& rng, int count, float max_length, float amount, const float* mask)
 {
     for (int s = 0; s < count; ++s) {
         float x = rng_float(rng) * N, y = rng_float(rng) * N;
@@ -101,7 +101,7 @@ float tread_lens(int x, int y)
     float along = a / L;
     if (along * along >= 1) return 0;
     float width = W * (1 - along * along); // lens: two circular-ish arcs meeting at the tips
-    float d = width - fabsf(b);          // distance inside the lens edge
+    float d = width - fabsf(b);            // distance inside the lens edge
     if (d <= 0) return 0;
     float edge = smooth01(d / 0.03f);
     return edge * (0.8f + 0.2f * (1 - along * along));
@@ -154,7 +154,8 @@ void gen_brick(Planes& p)
             float br = (0.42f + 0.06f * hue) * tint * (0.8f + 0.4f * n);
             float bg = (0.15f + 0.03f * hue) * tint * (0.8f + 0.4f * n);
             float bb = 0.09f * tint * (0.8f + 0.4f * n);
-            set_rgb(p, i, mortar + (br - mortar) * brick, mortar * 0.97f + (bg - mortar * 0.97f) * brick,
+            set_rgb(p, i, mortar + (br - mortar) * brick,
+                    mortar * 0.97f + (bg - mortar * 0.97f) * brick,
                     mortar * 0.92f + (bb - mortar * 0.92f) * brick);
             p.height[i] = brick * (0.85f + 0.15f * n);
             p.metal[i] = 0.02f;
@@ -182,14 +183,15 @@ void gen_brick(Planes& p)
 
 // ---- robot: no normal map; the stripe u >= ROBOT_STRIPE_U holds the chamfer colour ------------
 struct RobotLook {
-    float r, g, b, metal, rough;  // main faces
+    float r, g, b, metal, rough;      // main faces
     float sr, sg, sb, smetal, srough; // chamfer stripe
 };
 const RobotLook robot_looks[4] = {
-    {0.78f, 0.42f, 0.06f, 0.05f, 0.42f, 0.035f, 0.035f, 0.04f, 0.4f, 0.3f},  // paint: orange, dark chamfers
-    {0.90f, 0.90f, 0.92f, 1.0f, 0.16f, 1.0f, 0.76f, 0.34f, 1.0f, 0.28f},     // steel, brass chamfers
-    {0.04f, 0.04f, 0.045f, 0.0f, 0.88f, 0.3f, 0.3f, 0.32f, 0.6f, 0.45f},     // rubber, grey chamfers
-    {0.35f, 0.95f, 1.0f, 0.0f, 0.08f, 0.05f, 0.05f, 0.06f, 0.8f, 0.2f},      // visor, dark rim
+    {0.78f, 0.42f, 0.06f, 0.05f, 0.42f, 0.035f, 0.035f, 0.04f, 0.4f,
+     0.3f}, // paint: orange, dark chamfers
+    {0.90f, 0.90f, 0.92f, 1.0f, 0.16f, 1.0f, 0.76f, 0.34f, 1.0f, 0.28f}, // steel, brass chamfers
+    {0.04f, 0.04f, 0.045f, 0.0f, 0.88f, 0.3f, 0.3f, 0.32f, 0.6f, 0.45f}, // rubber, grey chamfers
+    {0.35f, 0.95f, 1.0f, 0.0f, 0.08f, 0.05f, 0.05f, 0.06f, 0.8f, 0.2f},  // visor, dark rim
 };
 
 void gen_robot(Planes& p, int look)
@@ -261,13 +263,15 @@ void gen_frame(Planes& p)
     for (int y = 0; y < N; ++y)
         for (int x = 0; x < N; ++x) {
             int i = y * N + x;
-            float stripe = smooth01(fabsf((float)((x + y) & (N / 4 - 1)) - N / 8.0f) - N / 16.0f + 1);
+            float stripe =
+                smooth01(fabsf((float)((x + y) & (N / 4 - 1)) - N / 8.0f) - N / 16.0f + 1);
             float n = fbm(x, y, 16, 4, 71);
             float worn = smooth01((n - 0.68f) * 8);
             float yr = 0.85f, yg = 0.62f, yb = 0.03f;
             float r = glm::mix(yr, 0.03f, stripe), g = glm::mix(yg, 0.03f, stripe),
                   b = glm::mix(yb, 0.03f, stripe);
-            set_rgb(p, i, glm::mix(r, 0.5f, worn), glm::mix(g, 0.5f, worn), glm::mix(b, 0.5f, worn));
+            set_rgb(p, i, glm::mix(r, 0.5f, worn), glm::mix(g, 0.5f, worn),
+                    glm::mix(b, 0.5f, worn));
             p.metal[i] = worn;
             p.rough[i] = glm::mix(0.5f, 0.35f, worn);
             // Rivets: domes in two columns near the edges (u), every `rivet` texels along v.
@@ -319,8 +323,8 @@ void height_to_normal_map(const float* height, int size, float strength, unsigne
 {
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
-            glm::vec3 n = strength > 0 ? height_to_normal(height, size, x, y, strength)
-                                       : glm::vec3(0, 0, 1);
+            glm::vec3 n =
+                strength > 0 ? height_to_normal(height, size, x, y, strength) : glm::vec3(0, 0, 1);
             unsigned char* o = normal + 4 * (y * size + x);
             for (int k = 0; k < 3; ++k) o[k] = to_byte(n[k] * 0.5f + 0.5f);
             o[3] = 255;
@@ -331,7 +335,8 @@ void content_generate_texture(int material, unsigned char* albedo, unsigned char
                               unsigned char* normal)
 {
     float* mem = new float[6 * N * N];
-    Planes p = {mem, mem + N * N, mem + 2 * N * N, mem + 3 * N * N, mem + 4 * N * N, mem + 5 * N * N};
+    Planes p = {
+        mem, mem + N * N, mem + 2 * N * N, mem + 3 * N * N, mem + 4 * N * N, mem + 5 * N * N};
     switch (material) {
     case MAT_TREAD_PLATE: gen_tread(p); break;
     case MAT_BRICK: gen_brick(p); break;
@@ -362,7 +367,4 @@ void content_generate_texture(int material, unsigned char* albedo, unsigned char
     delete[] mem;
 }
 
-int texture_table_bytes()
-{
-    return (int)(sizeof robot_looks + sizeof normal_strength);
-}
+int texture_table_bytes() { return (int)(sizeof robot_looks + sizeof normal_strength); }

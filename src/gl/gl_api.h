@@ -14,74 +14,74 @@
 // X(name without the gl prefix, PFN type). The core calls gl.Clear(...): one list, no macros,
 // and the loader adds the prefix, so the name table stores 2 bytes less per entry.
 // Keep only what the core calls: each entry costs its name's bytes in the exe.
-#define GL_FUNCTIONS(X)                                                        \
-    X(GetIntegerv, PFNGLGETINTEGERVPROC)                                    \
-    X(Enable, PFNGLENABLEPROC)                                              \
-    X(Disable, PFNGLDISABLEPROC)                                            \
-    X(Viewport, PFNGLVIEWPORTPROC)                                          \
-    X(Scissor, PFNGLSCISSORPROC)                                            \
-    X(Clear, PFNGLCLEARPROC)                                                \
-    X(ClearColor, PFNGLCLEARCOLORPROC)                                      \
-    X(ReadPixels, PFNGLREADPIXELSPROC)                                      \
-    X(PixelStorei, PFNGLPIXELSTOREIPROC)                                    \
-    X(DrawArrays, PFNGLDRAWARRAYSPROC)                                      \
-    X(DrawElements, PFNGLDRAWELEMENTSPROC)                                  \
-    X(CreateShader, PFNGLCREATESHADERPROC)                                  \
-    X(ShaderSource, PFNGLSHADERSOURCEPROC)                                  \
-    X(CompileShader, PFNGLCOMPILESHADERPROC)                                \
-    X(GetShaderiv, PFNGLGETSHADERIVPROC)                                    \
-    X(GetShaderInfoLog, PFNGLGETSHADERINFOLOGPROC)                          \
-    X(CreateProgram, PFNGLCREATEPROGRAMPROC)                                \
-    X(AttachShader, PFNGLATTACHSHADERPROC)                                  \
-    X(LinkProgram, PFNGLLINKPROGRAMPROC)                                    \
-    X(GetProgramiv, PFNGLGETPROGRAMIVPROC)                                  \
-    X(GetProgramInfoLog, PFNGLGETPROGRAMINFOLOGPROC)                        \
-    X(UseProgram, PFNGLUSEPROGRAMPROC)                                      \
-    X(Uniform1i, PFNGLUNIFORM1IPROC)                                        \
-    X(Uniform1f, PFNGLUNIFORM1FPROC)                                        \
-    X(Uniform2f, PFNGLUNIFORM2FPROC)                                        \
-    X(Uniform3fv, PFNGLUNIFORM3FVPROC)                                      \
-    X(Uniform4fv, PFNGLUNIFORM4FVPROC)                                      \
-    X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                          \
-    X(CreateVertexArrays, PFNGLCREATEVERTEXARRAYSPROC)                      \
-    X(BindVertexArray, PFNGLBINDVERTEXARRAYPROC)                            \
-    X(CreateBuffers, PFNGLCREATEBUFFERSPROC)                                \
-    X(NamedBufferStorage, PFNGLNAMEDBUFFERSTORAGEPROC)                      \
-    X(VertexArrayVertexBuffer, PFNGLVERTEXARRAYVERTEXBUFFERPROC)            \
-    X(VertexArrayElementBuffer, PFNGLVERTEXARRAYELEMENTBUFFERPROC)          \
-    X(EnableVertexArrayAttrib, PFNGLENABLEVERTEXARRAYATTRIBPROC)            \
-    X(VertexArrayAttribFormat, PFNGLVERTEXARRAYATTRIBFORMATPROC)            \
-    X(VertexArrayAttribIFormat, PFNGLVERTEXARRAYATTRIBIFORMATPROC)          \
-    X(VertexArrayAttribBinding, PFNGLVERTEXARRAYATTRIBBINDINGPROC)          \
-    X(CreateTextures, PFNGLCREATETEXTURESPROC)                              \
-    X(TextureStorage2D, PFNGLTEXTURESTORAGE2DPROC)                          \
-    X(TextureStorage3D, PFNGLTEXTURESTORAGE3DPROC)                          \
-    X(TextureSubImage3D, PFNGLTEXTURESUBIMAGE3DPROC)                        \
-    X(TextureParameteri, PFNGLTEXTUREPARAMETERIPROC)                        \
-    X(GenerateTextureMipmap, PFNGLGENERATETEXTUREMIPMAPPROC)                \
-    X(BindTextureUnit, PFNGLBINDTEXTUREUNITPROC)                            \
-    X(BindImageTexture, PFNGLBINDIMAGETEXTUREPROC)                          \
-    X(DeleteTextures, PFNGLDELETETEXTURESPROC)                              \
-    X(CreateFramebuffers, PFNGLCREATEFRAMEBUFFERSPROC)                      \
-    X(DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)                      \
-    X(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC)                            \
-    X(NamedFramebufferTexture, PFNGLNAMEDFRAMEBUFFERTEXTUREPROC)            \
-    X(NamedFramebufferTextureLayer, PFNGLNAMEDFRAMEBUFFERTEXTURELAYERPROC)  \
-    X(DispatchCompute, PFNGLDISPATCHCOMPUTEPROC)                            \
+#define GL_FUNCTIONS(X)                                                                            \
+    X(GetIntegerv, PFNGLGETINTEGERVPROC)                                                           \
+    X(Enable, PFNGLENABLEPROC)                                                                     \
+    X(Disable, PFNGLDISABLEPROC)                                                                   \
+    X(Viewport, PFNGLVIEWPORTPROC)                                                                 \
+    X(Scissor, PFNGLSCISSORPROC)                                                                   \
+    X(Clear, PFNGLCLEARPROC)                                                                       \
+    X(ClearColor, PFNGLCLEARCOLORPROC)                                                             \
+    X(ReadPixels, PFNGLREADPIXELSPROC)                                                             \
+    X(PixelStorei, PFNGLPIXELSTOREIPROC)                                                           \
+    X(DrawArrays, PFNGLDRAWARRAYSPROC)                                                             \
+    X(DrawElements, PFNGLDRAWELEMENTSPROC)                                                         \
+    X(CreateShader, PFNGLCREATESHADERPROC)                                                         \
+    X(ShaderSource, PFNGLSHADERSOURCEPROC)                                                         \
+    X(CompileShader, PFNGLCOMPILESHADERPROC)                                                       \
+    X(GetShaderiv, PFNGLGETSHADERIVPROC)                                                           \
+    X(GetShaderInfoLog, PFNGLGETSHADERINFOLOGPROC)                                                 \
+    X(CreateProgram, PFNGLCREATEPROGRAMPROC)                                                       \
+    X(AttachShader, PFNGLATTACHSHADERPROC)                                                         \
+    X(LinkProgram, PFNGLLINKPROGRAMPROC)                                                           \
+    X(GetProgramiv, PFNGLGETPROGRAMIVPROC)                                                         \
+    X(GetProgramInfoLog, PFNGLGETPROGRAMINFOLOGPROC)                                               \
+    X(UseProgram, PFNGLUSEPROGRAMPROC)                                                             \
+    X(Uniform1i, PFNGLUNIFORM1IPROC)                                                               \
+    X(Uniform1f, PFNGLUNIFORM1FPROC)                                                               \
+    X(Uniform2f, PFNGLUNIFORM2FPROC)                                                               \
+    X(Uniform3fv, PFNGLUNIFORM3FVPROC)                                                             \
+    X(Uniform4fv, PFNGLUNIFORM4FVPROC)                                                             \
+    X(UniformMatrix4fv, PFNGLUNIFORMMATRIX4FVPROC)                                                 \
+    X(CreateVertexArrays, PFNGLCREATEVERTEXARRAYSPROC)                                             \
+    X(BindVertexArray, PFNGLBINDVERTEXARRAYPROC)                                                   \
+    X(CreateBuffers, PFNGLCREATEBUFFERSPROC)                                                       \
+    X(NamedBufferStorage, PFNGLNAMEDBUFFERSTORAGEPROC)                                             \
+    X(VertexArrayVertexBuffer, PFNGLVERTEXARRAYVERTEXBUFFERPROC)                                   \
+    X(VertexArrayElementBuffer, PFNGLVERTEXARRAYELEMENTBUFFERPROC)                                 \
+    X(EnableVertexArrayAttrib, PFNGLENABLEVERTEXARRAYATTRIBPROC)                                   \
+    X(VertexArrayAttribFormat, PFNGLVERTEXARRAYATTRIBFORMATPROC)                                   \
+    X(VertexArrayAttribIFormat, PFNGLVERTEXARRAYATTRIBIFORMATPROC)                                 \
+    X(VertexArrayAttribBinding, PFNGLVERTEXARRAYATTRIBBINDINGPROC)                                 \
+    X(CreateTextures, PFNGLCREATETEXTURESPROC)                                                     \
+    X(TextureStorage2D, PFNGLTEXTURESTORAGE2DPROC)                                                 \
+    X(TextureStorage3D, PFNGLTEXTURESTORAGE3DPROC)                                                 \
+    X(TextureSubImage3D, PFNGLTEXTURESUBIMAGE3DPROC)                                               \
+    X(TextureParameteri, PFNGLTEXTUREPARAMETERIPROC)                                               \
+    X(GenerateTextureMipmap, PFNGLGENERATETEXTUREMIPMAPPROC)                                       \
+    X(BindTextureUnit, PFNGLBINDTEXTUREUNITPROC)                                                   \
+    X(BindImageTexture, PFNGLBINDIMAGETEXTUREPROC)                                                 \
+    X(DeleteTextures, PFNGLDELETETEXTURESPROC)                                                     \
+    X(CreateFramebuffers, PFNGLCREATEFRAMEBUFFERSPROC)                                             \
+    X(DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)                                             \
+    X(BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC)                                                   \
+    X(NamedFramebufferTexture, PFNGLNAMEDFRAMEBUFFERTEXTUREPROC)                                   \
+    X(NamedFramebufferTextureLayer, PFNGLNAMEDFRAMEBUFFERTEXTURELAYERPROC)                         \
+    X(DispatchCompute, PFNGLDISPATCHCOMPUTEPROC)                                                   \
     X(MemoryBarrier, PFNGLMEMORYBARRIERPROC)
 
-// Entry points only the runner, the tests and the test exe call (read-backs, timing, renderer
-// names): kept out of the compo exe's name table.
+// Entry points only the runner and the tests call (read-backs, timing, renderer names): in the
+// builds with diagnostics, kept out of the compo exe's name table.
 #include "config.h"
-#if INTRO_SHIP
+#if !INTRO_DIAGNOSTICS
 #define GL_FUNCTIONS_HOST(X)
 #else
-#define GL_FUNCTIONS_HOST(X) \
-    X(GetString, PFNGLGETSTRINGPROC)                                          \
-    X(GetError, PFNGLGETERRORPROC)                                            \
-    X(Finish, PFNGLFINISHPROC)                                                \
-    X(GetNamedBufferSubData, PFNGLGETNAMEDBUFFERSUBDATAPROC)                  \
-    X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                                \
+#define GL_FUNCTIONS_HOST(X)                                                                       \
+    X(GetString, PFNGLGETSTRINGPROC)                                                               \
+    X(GetError, PFNGLGETERRORPROC)                                                                 \
+    X(Finish, PFNGLFINISHPROC)                                                                     \
+    X(GetNamedBufferSubData, PFNGLGETNAMEDBUFFERSUBDATAPROC)                                       \
+    X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                                                     \
     X(GetTextureImage, PFNGLGETTEXTUREIMAGEPROC)
 #endif
 

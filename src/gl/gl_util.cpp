@@ -1,12 +1,14 @@
 #include "gl/gl_util.h"
 #include "core/log.h"
+#include "core/stats.h"
 
 static unsigned compile_stage(unsigned program, GLenum stage, const char* source)
 {
+    STAT(for (const char* c = source; *c; ++c) intro_stats.shader_bytes++);
     unsigned shader = gl.CreateShader(stage);
     gl.ShaderSource(shader, 1, &source, 0);
     gl.CompileShader(shader);
-#if GL_DIAGNOSTICS
+#if INTRO_DIAGNOSTICS
     int ok = 0;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
@@ -24,7 +26,7 @@ static unsigned compile_stage(unsigned program, GLenum stage, const char* source
 static unsigned link(unsigned program)
 {
     gl.LinkProgram(program);
-#if GL_DIAGNOSTICS
+#if INTRO_DIAGNOSTICS
     int ok = 0;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {

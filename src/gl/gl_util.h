@@ -3,7 +3,7 @@
 #include "gl/gl_api.h"
 
 // Compiles and links a program from one source per stage (0 to skip a stage). Returns 0 on
-// failure, after logging the info log where GL_DIAGNOSTICS is on.
+// failure, after logging the info log where INTRO_DIAGNOSTICS is on.
 unsigned gl_program(const char* vertex, const char* fragment);
 unsigned gl_compute_program(const char* compute);
 

@@ -1,11 +1,15 @@
 #include "render/gpu_mesh.h"
+#include "core/stats.h"
 #include "gl/gl_api.h"
+#include "layout.glsl"
 #include <stddef.h>
 
 GpuMesh gpu_mesh_upload(const Mesh& mesh)
 {
     GpuMesh gpu;
     gpu.index_count = mesh.index_count;
+    STAT(intro_stats.meshes++);
+    STAT(intro_stats.triangles += mesh.index_count / 3);
     gl.CreateBuffers(1, &gpu.vertex_buffer);
     gl.NamedBufferStorage(gpu.vertex_buffer, sizeof(Vertex) * mesh.vertex_count, mesh.vertices, 0);
     gl.CreateBuffers(1, &gpu.index_buffer);
@@ -14,7 +18,11 @@ GpuMesh gpu_mesh_upload(const Mesh& mesh)
     unsigned va = gpu.vertex_array;
     gl.VertexArrayVertexBuffer(va, 0, gpu.vertex_buffer, 0, sizeof(Vertex));
     gl.VertexArrayElementBuffer(va, gpu.index_buffer);
-    // Attribute locations match shaders/scene.vert.
+    // attributes[i] feeds location i: the table is in shaders/layout.glsl's ATTR_* order.
+    static_assert(ATTR_POSITION == 0 && ATTR_NORMAL == 1 && ATTR_TANGENT == 2 && ATTR_UV == 3 &&
+                      ATTR_WEIGHTS == 4 && ATTR_JOINTS == 5 && ATTR_MATERIAL == 6 &&
+                      ATTR_COUNT == 7,
+                  "attributes[] below lists the Vertex fields in location order");
     struct Attribute {
         unsigned char size, type_is_byte, offset;
     };

@@ -7,5 +7,6 @@ struct GpuMesh {
     int index_count;
 };
 
+// Vertex fields go to the attribute locations of shaders/layout.glsl (ATTR_*).
 GpuMesh gpu_mesh_upload(const Mesh& mesh);
 void gpu_mesh_draw(const GpuMesh& mesh);

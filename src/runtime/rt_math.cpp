@@ -48,12 +48,12 @@ float rt_exp2(float x)
     ld r;
     // (AT&T operand order reverses fsub when the destination is not st(0): subtract into st(0).)
     __asm__("fld %%st(0)\n\t"
-            "frndint\n\t"          // st0 = n, st1 = x
-            "fxch\n\t"             // st0 = x, st1 = n
+            "frndint\n\t"            // st0 = n, st1 = x
+            "fxch\n\t"               // st0 = x, st1 = n
             "fsub %%st(1), %%st\n\t" // st0 = x - n, in [-0.5, 0.5]
             "f2xm1\n\t"
             "fld1\n\t"
-            "faddp\n\t"            // st0 = 2^(x-n), st1 = n
+            "faddp\n\t" // st0 = 2^(x-n), st1 = n
             "fscale\n\t"
             "fstp %%st(1)"
             : "=t"(r)

@@ -5,7 +5,7 @@ import os, re, shutil, subprocess, sys
 import numpy as np
 
 runner, out, config = sys.argv[1], sys.argv[2], sys.argv[3]
-defines = dict(re.findall(r'#define (\w+) (\S+)', open(config).read()))
+defines = dict(re.findall(r'#define (\w+)[ \t]+(\S+)', open(config).read()))
 def value(name):
     v = defines[name]
     return int(value(v)) if v in defines else int(v)

@@ -11,13 +11,13 @@
 namespace {
 
 // Tolerances (stated in the report and in the tests' messages).
-const float BIND_TOLERANCE = 1e-5f;       // skinned bind pose vs rest position, metres
-const float CONTINUITY_EPSILON = 1e-3f;   // seconds either side of a keyframe
-const float CONTINUITY_POSITION = 1e-2f;  // metres a joint (world) may move within 2 epsilon
-                                          // (5 m/s; the swinging foot peaks near 3.4 m/s)
-const float CONTINUITY_ANGLE = 0.01f;     // radians a joint (world) may turn within 2 epsilon
-const float FOOT_SLIDE = 0.005f;          // metres a planted ankle may move over its stance
-const float FOOT_FLOOR = 0.01f;           // metres a planted ankle may sit off its height
+const float BIND_TOLERANCE = 1e-5f;      // skinned bind pose vs rest position, metres
+const float CONTINUITY_EPSILON = 1e-3f;  // seconds either side of a keyframe
+const float CONTINUITY_POSITION = 1e-2f; // metres a joint (world) may move within 2 epsilon
+                                         // (5 m/s; the swinging foot peaks near 3.4 m/s)
+const float CONTINUITY_ANGLE = 0.01f;    // radians a joint (world) may turn within 2 epsilon
+const float FOOT_SLIDE = 0.005f;         // metres a planted ankle may move over its stance
+const float FOOT_FLOOR = 0.01f;          // metres a planted ankle may sit off its height
 
 unsigned lcg(unsigned& s) { return s = s * 1664525u + 1013904223u; }
 float rnd(unsigned& s) { return (lcg(s) >> 8) * (1.f / 16777216.f); }
@@ -58,7 +58,7 @@ Mesh synthetic_mesh(int count)
     return mesh;
 }
 
-}  // namespace
+} // namespace
 
 // ---- the skeleton --------------------------------------------------------------------------
 TEST(AnimationRig, HierarchyHasHelpersAndCameraPair)
@@ -120,7 +120,8 @@ TEST(AnimationSkinning, BindPoseGivesRestPositions)
             const Vertex& v = meshes[m].vertices[i];
             glm::vec3 p = skin_point(skinning, v.joints, v.weights, v.position);
             glm::vec3 n = skin_direction(skinning, v.joints, v.weights, v.normal);
-            ASSERT_LT(glm::length(p - v.position), BIND_TOLERANCE) << "mesh " << m << " vertex " << i;
+            ASSERT_LT(glm::length(p - v.position), BIND_TOLERANCE)
+                << "mesh " << m << " vertex " << i;
             ASSERT_LT(glm::length(n - v.normal), BIND_TOLERANCE) << "mesh " << m << " vertex " << i;
         }
         mesh_free(meshes[m]);
@@ -144,7 +145,8 @@ TEST(AnimationSkinning, RobotWeightsSumToOneWithValidJoints)
         }
     }
     // Every body joint moves some of the robot, the bend helpers included.
-    for (int j = 0; j < J_CAMERA_PIVOT; ++j) EXPECT_TRUE(used[j]) << "joint " << j << " skins nothing";
+    for (int j = 0; j < J_CAMERA_PIVOT; ++j)
+        EXPECT_TRUE(used[j]) << "joint " << j << " skins nothing";
     mesh_free(mesh);
 }
 
@@ -200,9 +202,9 @@ TEST(AnimationCurve, InterpolatesHoldsAndDoesNotOvershoot)
 TEST(AnimationDecode, QuantisedStreamOnlyChangedComponents)
 {
     const signed char stream[] = {
-        0, 1, J_CAMERA_PIVOT, 1 | 4 | 16, 10, -20, 64, // t 0: pivot x 0.3, z -0.6, yaw 90
-        8, 1, J_HEAD, 8, -32,                          // t 2: head pitch -45 (face tilts up)
-        2, 0,                                          // t 2.5: everything holds
+        0, 1, J_CAMERA_PIVOT, 1 | 4 | 16, 10,  -20, 64, // t 0: pivot x 0.3, z -0.6, yaw 90
+        8, 1, J_HEAD,         8,          -32,          // t 2: head pitch -45 (face tilts up)
+        2, 0,                                           // t 2.5: everything holds
     };
     JointPose bind[JOINT_COUNT];
     rig_bind_joint_poses(bind);
@@ -273,12 +275,13 @@ TEST(AnimationCamera, ViewIsExtractedFromTheCameraJoint)
 
 TEST(AnimationCamera, RobotViewSitsInTheRobotsEyes)
 {
-    glm::vec3 eye = content_robot_eye();
+    glm::vec3 eye = rig_eye();
     const StoryBeat* beats;
     int n = story_beats(&beats);
     int views = 0;
     for (int b = 0; b < n; ++b) {
-        if (strncmp(beats[b].name, "robot_view", 10) && strcmp(beats[b].name, "final_view")) continue;
+        if (strncmp(beats[b].name, "robot_view", 10) && strcmp(beats[b].name, "final_view"))
+            continue;
         ++views;
         StoryFrame frame;
         story_evaluate(beats[b].time, frame);
@@ -371,7 +374,7 @@ TEST(AnimationWalk, WalksDownTheCorridorAndArmsSwingAgainstLegs)
     world_at(story_duration(), world);
     float end = world[J_ROOT][3].z;
     EXPECT_GT(end, 20.f);
-    EXPECT_LT(end, 45.f); // the corridor runs at least 45 m along +z
+    EXPECT_LT(end, 45.f);                           // the corridor runs at least 45 m along +z
     EXPECT_NEAR(world[J_ANKLE_L][3].z, end, 1e-3f); // standing, feet together
     EXPECT_NEAR(world[J_ANKLE_R][3].z, end, 1e-3f);
     // Arms swing opposite to the legs: the same side's wrist and ankle move against each other
@@ -412,7 +415,8 @@ TEST(AnimationTimeline, OneAnimationOfManyKeyframes)
     EXPECT_FLOAT_EQ(intro::duration(), story_duration()); // the intro runs as long as the story
     EXPECT_FLOAT_EQ(a.keyframes[a.keyframe_count - 1].time, story_duration());
     EXPECT_FLOAT_EQ(a.keyframes[0].time, 0.f);
-    for (int k = 1; k < a.keyframe_count; ++k) EXPECT_GT(a.keyframes[k].time, a.keyframes[k - 1].time);
+    for (int k = 1; k < a.keyframe_count; ++k)
+        EXPECT_GT(a.keyframes[k].time, a.keyframes[k - 1].time);
     EXPECT_GE(story_duration(), 60.f);
     EXPECT_LE(story_duration(), 90.f);
     EXPECT_GT(animation_data_bytes(), 0);
@@ -423,23 +427,28 @@ TEST(AnimationTimeline, OneAnimationOfManyKeyframes)
 
 TEST(AnimationTimeline, LightsSwitchOnInOrder)
 {
-    glm::vec3 positions[CONTENT_LIGHT_COUNT + 4];
-    int count = content_lights(positions);
-    ASSERT_EQ(count, CONTENT_LIGHT_COUNT);
+    const Light* lights = light_table();
+    const int count = LIGHT_COUNT;
     ASSERT_LE(count, LIGHT_MAX);
     for (int i = ROOM_LIGHT_COUNT + 1; i < count; ++i) // corridor lights near to far
-        ASSERT_GT(positions[i].z, positions[i - 1].z);
+        ASSERT_GT(lights[i].position.z, lights[i - 1].position.z);
     float switched[LIGHT_MAX];
     for (int i = 0; i < LIGHT_MAX; ++i) switched[i] = -1;
     for (float t = 0; t <= story_duration(); t += 0.01f) {
         StoryFrame frame;
         story_evaluate(t, frame);
         for (int i = 0; i < LIGHT_MAX; ++i) {
-            if (i < ROOM_LIGHT_COUNT) ASSERT_GT(frame.light_intensity[i], 0.f); // dim from the start
-            if (i >= count) ASSERT_EQ(frame.light_intensity[i], 0.f);
-            if (switched[i] < 0 && frame.light_intensity[i] >= 0.5f * STORY_LIGHT_ON) switched[i] = t;
+            if (i < ROOM_LIGHT_COUNT)
+                ASSERT_GT(frame.light_intensity[i], 0.f); // dim from the start
+            if (i >= count) {
+                ASSERT_EQ(frame.light_intensity[i], 0.f);
+                continue;
+            }
+            if (switched[i] < 0 && frame.light_intensity[i] >= 0.5f * lights[i].intensity)
+                switched[i] = t;
             if (switched[i] >= 0 && i >= ROOM_LIGHT_COUNT)
-                ASSERT_GE(frame.light_intensity[i], 0.5f * STORY_LIGHT_ON) << "light " << i << " went off";
+                ASSERT_GE(frame.light_intensity[i], 0.5f * lights[i].intensity)
+                    << "light " << i << " went off";
         }
     }
     for (int i = ROOM_LIGHT_COUNT; i < count; ++i) {
@@ -477,7 +486,7 @@ TEST(AnimationTimeline, BeatsInOrderInsideTheIntro)
     const StoryBeat* beats;
     int n = story_beats(&beats);
     ASSERT_GE(n, 7);
-    const char* expected[] = {"orbit_low", "orbit_high", "robot_view_dark", "robot_view_lit",
+    const char* expected[] = {"orbit_low",       "orbit_high", "robot_view_dark", "robot_view_lit",
                               "walk_from_above", "legs_orbit", "final_view"};
     int found = 0;
     for (int b = 0; b < n; ++b) {

@@ -6,6 +6,7 @@
 #include "content/content.h"
 #include "gl/gl_util.h"
 #include "render/gpu_mesh.h"
+#include "layout.glsl"
 #include "shaders.h"
 #include "gl_context.h"
 #include <EGL/egl.h>
@@ -59,7 +60,7 @@ bool linked(unsigned program)
     return ok != 0;
 }
 
-}  // namespace
+} // namespace
 
 TEST(AnimationGpu, VertexShaderSkinningMatchesCpu)
 {
@@ -76,7 +77,9 @@ TEST(AnimationGpu, VertexShaderSkinningMatchesCpu)
     ASSERT_TRUE(ok);
 
     // The minifier may rename the outputs: find them by their explicit locations
-    // (0 position, 1 normal, 2 tangent) in a vertex-only program, then capture them by name.
+    // (VARY_POSITION, VARY_NORMAL, VARY_TANGENT) in a vertex-only program, then capture them by
+    // name.
+    static_assert(VARY_POSITION == 0 && VARY_NORMAL == 1 && VARY_TANGENT == 2, "names[] order");
     unsigned probe = gl.CreateProgram();
     gl.AttachShader(probe, shader);
     gl.LinkProgram(probe);
@@ -124,9 +127,9 @@ TEST(AnimationGpu, VertexShaderSkinningMatchesCpu)
         story_evaluate(time, frame);
         gl.UseProgram(program);
         glm::mat4 identity(1);
-        gl.UniformMatrix4fv(0, 1, GL_FALSE, &identity[0][0]);
-        gl.Uniform1i(1, 1);
-        gl.UniformMatrix4fv(8, JOINT_COUNT, GL_FALSE, &frame.joints[0][0][0]);
+        gl.UniformMatrix4fv(U_SCENE_VIEW_PROJECTION, 1, GL_FALSE, &identity[0][0]);
+        gl.Uniform1i(U_SCENE_SKINNED, 1);
+        gl.UniformMatrix4fv(U_SCENE_JOINTS, JOINT_COUNT, GL_FALSE, &frame.joints[0][0][0]);
         gl.Enable(GL_RASTERIZER_DISCARD);
         gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback);
         gl.BindVertexArray(gpu.vertex_array);
@@ -155,10 +158,12 @@ TEST(AnimationGpu, VertexShaderSkinningMatchesCpu)
         // Not the bind pose: the robot has moved (walk) or bent (the arm at 8 s).
         float moved = 0;
         for (int i = 0; i < mesh.vertex_count; ++i)
-            moved += glm::length(glm::vec3(captured[9 * i], captured[9 * i + 1], captured[9 * i + 2]) -
-                                 mesh.vertices[i].position);
+            moved +=
+                glm::length(glm::vec3(captured[9 * i], captured[9 * i + 1], captured[9 * i + 2]) -
+                            mesh.vertices[i].position);
         EXPECT_GT(moved / mesh.vertex_count, 0.005f) << "at " << time << " s";
-        printf("t %.1f s: %d vertices, worst position difference %.2e m\n", time, mesh.vertex_count, worst);
+        printf("t %.1f s: %d vertices, worst position difference %.2e m\n", time, mesh.vertex_count,
+               worst);
     }
     delete[] captured;
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -17,7 +17,8 @@ const float kRadii[4] = {0.2f, 0.25f, 0.25f, 0.15f};
 
 SweepDesc sweep_desc(int points, int rings, float chamfer, bool smooth)
 {
-    SweepDesc d = {points, rings, kHeights, kRadii, chamfer, 1, 1, glm::vec3(0.5f, 0.1f, -0.2f),
+    SweepDesc d = {points,          rings, kHeights, kRadii,
+                   chamfer,         1,     1,        glm::vec3(0.5f, 0.1f, -0.2f),
                    MAT_ROBOT_PAINT, smooth};
     return d;
 }
@@ -94,7 +95,8 @@ TEST(ContentSweep, SmoothFrames)
     check_sweep_frames(h.m, d);
     // The seam's two columns share one normal.
     for (int r = 0; r < 4; ++r)
-        EXPECT_LT(glm::length(h.m.vertices[r * 13].normal - h.m.vertices[r * 13 + 12].normal), 1e-5f);
+        EXPECT_LT(glm::length(h.m.vertices[r * 13].normal - h.m.vertices[r * 13 + 12].normal),
+                  1e-5f);
 }
 
 TEST(ContentSweep, SquashedFramesStayOrthogonal)
@@ -128,7 +130,8 @@ TEST(ContentSweep, ChamferPairsAtStatedOffset)
     for (int face = 0; face < n; ++face) {
         const Vertex& a = h.m.vertices[2 * face];
         const Vertex& b = h.m.vertices[2 * face + 1];
-        float angle_a = atan2f(a.position.x, a.position.z), angle_b = atan2f(b.position.x, b.position.z);
+        float angle_a = atan2f(a.position.x, a.position.z),
+              angle_b = atan2f(b.position.x, b.position.z);
         float span = fmodf(angle_b - angle_a + 4 * 3.14159265f, 2 * 3.14159265f);
         EXPECT_NEAR(span, (face & 1 ? 1 - 2 * c : 1 + 2 * c) * step, 1e-4f) << face;
         float chord = glm::length(b.position - a.position);
@@ -161,8 +164,9 @@ TEST(ContentTangent, HandWorkedEquation215)
     // E1 = (2,1,0), E2 = (0,3,1); dU1 = 0.5, dV1 = 0, dU2 = 0.25, dV2 = 0.5; det = 0.25;
     // T = (dV2 E1 - dV1 E2) / det = (4, 2, 0). Check: E1 = dU1 T + dV1 B and E2 = dU2 T + dV2 B
     // with B = (dU1 E2 - dU2 E1) / det = (-2, 5, 2).
-    glm::vec3 t = triangle_tangent(glm::vec3(1, 1, 0), glm::vec3(3, 2, 0), glm::vec3(1, 4, 1),
-                                   glm::vec2(0.5f, 0.5f), glm::vec2(1.0f, 0.5f), glm::vec2(0.75f, 1.0f));
+    glm::vec3 t =
+        triangle_tangent(glm::vec3(1, 1, 0), glm::vec3(3, 2, 0), glm::vec3(1, 4, 1),
+                         glm::vec2(0.5f, 0.5f), glm::vec2(1.0f, 0.5f), glm::vec2(0.75f, 1.0f));
     EXPECT_NEAR(t.x, 4, 1e-5f);
     EXPECT_NEAR(t.y, 2, 1e-5f);
     EXPECT_NEAR(t.z, 0, 1e-5f);

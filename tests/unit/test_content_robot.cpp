@@ -1,6 +1,7 @@
 // Content: the L-system (thesis 2.2, 3.6), the skinned robot and the room.
 #include "animation/rig.h"
 #include "content/content.h"
+#include "content/lights.h"
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <math.h>
@@ -74,7 +75,8 @@ TEST(ContentLSystem, BodyListCounts)
     const int expected[6] = {0, 1, 11, 26, 30, 36};
     for (int steps = 0; steps <= 5; ++steps) {
         Body bodies[64];
-        EXPECT_EQ(lsystem_bodies(expand_robot(steps).c_str(), bodies, 64), expected[steps]) << steps;
+        EXPECT_EQ(lsystem_bodies(expand_robot(steps).c_str(), bodies, 64), expected[steps])
+            << steps;
     }
     Body b[64];
     int n = lsystem_bodies(expand_robot(5).c_str(), b, 64);
@@ -90,7 +92,8 @@ TEST(ContentLSystem, BodyListCounts)
             finger_index_sum += b[i].index;
         }
     }
-    EXPECT_EQ(sweeps, 15); // waist, chest, neck; per side: upper arm, elbow, forearm, thigh, knee, shin
+    EXPECT_EQ(sweeps,
+              15); // waist, chest, neck; per side: upper arm, elbow, forearm, thigh, knee, shin
     EXPECT_EQ(n - sweeps, 21);
     EXPECT_EQ(right, 15);  // 9 arm + 6 leg bodies on the right side
     EXPECT_EQ(fingers, 4); // fingers 1 and 2 of each hand (finger 0 has index 0)
@@ -148,7 +151,7 @@ TEST(ContentRobot, AboutTwoMetresTallStandingOnTheFloor)
     EXPECT_LT(hi.x - lo.x, 0.9f); // shoulder width
     EXPECT_NEAR(lo.x, -hi.x, 1e-5f);
     // The visor faces +z and the eye point sits just in front of it.
-    glm::vec3 eye = content_robot_eye();
+    glm::vec3 eye = rig_eye();
     float visor_front = -1;
     for (int i = 0; i < h.m.vertex_count; ++i)
         if (h.m.vertices[i].material == MAT_ROBOT_EYE) {
@@ -166,8 +169,8 @@ TEST(ContentRobot, SymmetricLeftRight)
     MeshHolder h;
     content_build_robot(h.m);
     auto key = [](glm::vec3 p, int j) {
-        return std::to_string(lroundf(p.x * 1e4f)) + "," + std::to_string(lroundf(p.y * 1e4f)) + "," +
-               std::to_string(lroundf(p.z * 1e4f)) + "/" + std::to_string(j);
+        return std::to_string(lroundf(p.x * 1e4f)) + "," + std::to_string(lroundf(p.y * 1e4f)) +
+               "," + std::to_string(lroundf(p.z * 1e4f)) + "/" + std::to_string(j);
     };
     auto mirror = [](int j) {
         if (j >= J_SHOULDER_L && j <= J_WRIST_L) return j + 4;
@@ -180,7 +183,8 @@ TEST(ContentRobot, SymmetricLeftRight)
     for (int i = 0; i < h.m.vertex_count; ++i) {
         const Vertex& v = h.m.vertices[i];
         int j = v.weights.x >= v.weights.y && v.weights.x >= v.weights.z ? v.joints[0]
-              : v.weights.y >= v.weights.z ? v.joints[1] : v.joints[2];
+                : v.weights.y >= v.weights.z                             ? v.joints[1]
+                                                                         : v.joints[2];
         a.push_back(key(v.position, j));
         b.push_back(key(glm::vec3(-v.position.x, v.position.y, v.position.z), mirror(j)));
     }
@@ -282,12 +286,12 @@ TEST(ContentRoom, StaticShellCorridorAndLights)
     EXPECT_GE(hi.z - 4.0f, 45.0f); // the corridor beyond the room
     check_winding(h.m);
 
-    glm::vec3 lights[CONTENT_LIGHT_COUNT];
-    ASSERT_EQ(content_lights(lights), CONTENT_LIGHT_COUNT);
+    const Light* lights = light_table();
     EXPECT_GE(CORRIDOR_LIGHT_COUNT, 8);
     EXPECT_GE(ROOM_LIGHT_COUNT, 1);
-    for (int i = 0; i < CONTENT_LIGHT_COUNT; ++i) {
-        glm::vec3 p = lights[i];
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        glm::vec3 p = lights[i].position;
+        EXPECT_EQ(lights[i].group, i < ROOM_LIGHT_COUNT ? LIGHT_GROUP_ROOM : LIGHT_GROUP_CORRIDOR);
         if (i < ROOM_LIGHT_COUNT) { // the room first
             EXPECT_LT(fabsf(p.x), 4.0f);
             EXPECT_LT(fabsf(p.z), 4.0f);
@@ -298,7 +302,7 @@ TEST(ContentRoom, StaticShellCorridorAndLights)
             EXPECT_LT(p.z, hi.z);
             EXPECT_LT(p.y, 3.0f);
             if (i > ROOM_LIGHT_COUNT) {
-                EXPECT_GT(p.z, lights[i - 1].z);
+                EXPECT_GT(p.z, lights[i - 1].position.z);
             }
         }
         EXPECT_GT(p.y, 2.0f);

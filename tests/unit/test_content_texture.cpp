@@ -23,7 +23,10 @@ struct Maps {
         delete[] surface;
         delete[] normal;
     }
-    int height(int x, int y) const { return surface[4 * (((y & (N - 1)) * N) + (x & (N - 1))) + 2]; }
+    int height(int x, int y) const
+    {
+        return surface[4 * (((y & (N - 1)) * N) + (x & (N - 1))) + 2];
+    }
 };
 
 } // namespace
@@ -168,12 +171,13 @@ TEST(ContentTexture, RobotMaterialsHaveFlatNormalsAndDifferentPbr)
         // The chamfer stripe has its own colour.
         int stripe = 4 * ((N / 2) * N + N - 8);
         int diff = 0;
-        for (int c = 0; c < 3; ++c) diff += abs((int)m.albedo[centre + c] - (int)m.albedo[stripe + c]);
+        for (int c = 0; c < 3; ++c)
+            diff += abs((int)m.albedo[centre + c] - (int)m.albedo[stripe + c]);
         EXPECT_GT(diff, 60) << k;
     }
-    EXPECT_GT(metal[1], 240);           // steel: metallic
-    EXPECT_LT(metal[0], 40);            // paint: dielectric
-    EXPECT_LT(rough[1], rough[0]);      // polished < paint < rubber
+    EXPECT_GT(metal[1], 240);      // steel: metallic
+    EXPECT_LT(metal[0], 40);       // paint: dielectric
+    EXPECT_LT(rough[1], rough[0]); // polished < paint < rubber
     EXPECT_LT(rough[0], rough[2]);
 }
 

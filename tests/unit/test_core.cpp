@@ -9,16 +9,16 @@
 
 TEST(Letterbox, FitsSixteenByNineCentred)
 {
-    Viewport wide = intro::letterbox({0, 0, 2560, 1080}); // 21:9: bars left and right
+    Viewport wide = letterbox({0, 0, 2560, 1080}); // 21:9: bars left and right
     EXPECT_EQ(wide.height, 1080);
     EXPECT_EQ(wide.width, 1920);
     EXPECT_EQ(wide.x, 320);
     EXPECT_EQ(wide.y, 0);
-    Viewport tall = intro::letterbox({0, 0, 1280, 1024}); // 5:4: bars top and bottom
+    Viewport tall = letterbox({0, 0, 1280, 1024}); // 5:4: bars top and bottom
     EXPECT_EQ(tall.width, 1280);
     EXPECT_EQ(tall.height, 720);
     EXPECT_EQ(tall.y, 152);
-    Viewport exact = intro::letterbox({10, 20, 1920, 1080});
+    Viewport exact = letterbox({10, 20, 1920, 1080});
     EXPECT_EQ(exact.x, 10);
     EXPECT_EQ(exact.y, 20);
     EXPECT_EQ(exact.width, 1920);
@@ -59,11 +59,13 @@ TEST(Mesh, QuadFacesAlongCrossProductWithTangentAlongU)
         EXPECT_NEAR(m.vertices[i].normal.y, 1, 1e-6);
         EXPECT_NEAR(m.vertices[i].tangent.x, 1, 1e-6);
         EXPECT_EQ(m.vertices[i].material, 3);
-        EXPECT_FLOAT_EQ(m.vertices[i].weights.x + m.vertices[i].weights.y + m.vertices[i].weights.z, 1);
+        EXPECT_FLOAT_EQ(m.vertices[i].weights.x + m.vertices[i].weights.y + m.vertices[i].weights.z,
+                        1);
     }
     // Triangles wind counter-clockwise seen from the normal's side.
     for (int t = 0; t < 2; ++t) {
-        glm::vec3 a = m.vertices[m.indices[3 * t]].position, b = m.vertices[m.indices[3 * t + 1]].position,
+        glm::vec3 a = m.vertices[m.indices[3 * t]].position,
+                  b = m.vertices[m.indices[3 * t + 1]].position,
                   c = m.vertices[m.indices[3 * t + 2]].position;
         EXPECT_GT(glm::dot(glm::cross(b - a, c - a), glm::vec3(0, 1, 0)), 0);
     }
@@ -89,7 +91,9 @@ TEST(Mesh, BoxNormalsPointOutOrIn)
         for (int t = 0; t < m.index_count / 3; ++t) {
             const Vertex &a = m.vertices[m.indices[3 * t]], &b = m.vertices[m.indices[3 * t + 1]],
                          &c = m.vertices[m.indices[3 * t + 2]];
-            EXPECT_GT(glm::dot(glm::cross(b.position - a.position, c.position - a.position), a.normal), 0);
+            EXPECT_GT(
+                glm::dot(glm::cross(b.position - a.position, c.position - a.position), a.normal),
+                0);
         }
         mesh_free(m);
     }

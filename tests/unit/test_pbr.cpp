@@ -6,7 +6,10 @@
 #include "gl/gl_util.h"
 #include "gl_context.h"
 #include "precompute/ibl.h"
-#include "render/renderer.h"
+#include "content/content.h"
+#include "render/scene_pass.h"
+#include "render/post_pass.h"
+#include "scenes/scene.h"
 #include <EGL/egl.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -26,7 +29,7 @@ bool pbr_context()
     if (!test_gl_context()) return false;
     if (!gl.Clear && gl_load(egl_proc, nullptr)) return false;
     static int programs = 0;
-    if (!programs) programs = renderer_init() && ibl_init() ? 1 : 2;
+    if (!programs) programs = scene_pass_init() && post_pass_init() && ibl_init() ? 1 : 2;
     return programs == 1;
 }
 
@@ -91,9 +94,12 @@ unsigned environment_cube(int size, glm::vec3 (*radiance)(glm::vec3 direction))
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) {
                 float s = (x + 0.5f) / size * 2 - 1, t = (y + 0.5f) / size * 2 - 1;
-                glm::vec3 d = f == 0 ? glm::vec3(1, -t, -s) : f == 1 ? glm::vec3(-1, -t, s)
-                            : f == 2 ? glm::vec3(s, 1, t)  : f == 3 ? glm::vec3(s, -1, -t)
-                            : f == 4 ? glm::vec3(s, -t, 1) : glm::vec3(-s, -t, -1);
+                glm::vec3 d = f == 0   ? glm::vec3(1, -t, -s)
+                              : f == 1 ? glm::vec3(-1, -t, s)
+                              : f == 2 ? glm::vec3(s, 1, t)
+                              : f == 3 ? glm::vec3(s, -1, -t)
+                              : f == 4 ? glm::vec3(s, -t, 1)
+                                       : glm::vec3(-s, -t, -1);
                 glm::vec3 l = radiance(glm::normalize(d));
                 float* p = &face[(size_t(y) * size + x) * 4];
                 p[0] = l.x, p[1] = l.y, p[2] = l.z, p[3] = 1;
@@ -162,7 +168,7 @@ std::vector<float> render_red(const GpuMesh& mesh, int size, const glm::mat4& vi
     return red;
 }
 
-}  // namespace
+} // namespace
 
 TEST(BrdfLut, MatchesCpuSplitSumIntegration)
 {
@@ -196,7 +202,8 @@ TEST(BrdfLut, MatchesCpuSplitSumIntegration)
     const float* grazing_rough = &t[(size_t(N - 1) * N + 0) * 2];
     const float* normal_rough = &t[(size_t(N - 1) * N + N - 1) * 2];
     const float* half_rough = &t[(size_t(N - 1) * N + N / 2) * 2];
-    printf("[ LUT ] max |GPU - CPU| over 32x32 = %.4f, max scale + bias = %.4f\n", max_error, max_sum);
+    printf("[ LUT ] max |GPU - CPU| over 32x32 = %.4f, max scale + bias = %.4f\n", max_error,
+           max_sum);
     printf("[ LUT ] white metal, roughness %.3f: loss %.3f at n.v %.3f, %.3f at n.v %.3f, %.3f at "
            "n.v %.3f\n",
            (N - 0.5) / N, 1 - grazing_rough[0] - grazing_rough[1], 0.5 / N,
@@ -222,7 +229,8 @@ TEST(WhiteFurnace, NoEnergyCreatedAndNormalIncidenceRight)
     SceneLighting lighting = {0, 0, {irradiance, 0}, {prefiltered, 0}, lut, {1, 0}, 1e9f};
     const int SIZE = 96;
     glm::vec3 eye(0, 0, 4);
-    glm::mat4 vp = glm::perspective(0.56f, 1.f, 0.1f, 10.f) * glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
+    glm::mat4 vp = glm::perspective(0.56f, 1.f, 0.1f, 10.f) *
+                   glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
     for (int metal = 0; metal < 2; ++metal)
         for (int r = 0; r < ROUGH; ++r) {
             Mesh mesh = {};
@@ -239,7 +247,8 @@ TEST(WhiteFurnace, NoEnergyCreatedAndNormalIncidenceRight)
                     min_value = fminf(min_value, v);
                 }
             float centre = red[size_t(SIZE / 2) * SIZE + SIZE / 2];
-            printf("[ furnace ] %s roughness %.2f: normal incidence %.4f, max %.4f, min (grazing) %.4f\n",
+            printf("[ furnace ] %s roughness %.2f: normal incidence %.4f, max %.4f, min (grazing) "
+                   "%.4f\n",
                    metal ? "metal     " : "dielectric", float(r) / (ROUGH - 1), centre, max_value,
                    min_value);
             EXPECT_GT(covered, SIZE * SIZE / 4);
@@ -251,8 +260,8 @@ TEST(WhiteFurnace, NoEnergyCreatedAndNormalIncidenceRight)
                 EXPECT_NEAR(centre, 1, 0.01);
             }
         }
-    unsigned textures[] = {env, irradiance, prefiltered, lut, materials.albedo, materials.surface,
-                           materials.normal};
+    unsigned textures[] = {
+        env, irradiance, prefiltered, lut, materials.albedo, materials.surface, materials.normal};
     gl.DeleteTextures(7, textures);
 }
 
@@ -286,13 +295,15 @@ TEST(Irradiance, ConstantEnvironmentGivesLambertRadianceL)
     unsigned lut = ibl_brdf_lut();
     SceneLighting lighting = {0, 0, {irradiance, 0}, {0, 0}, lut, {1, 0}, 1e9f};
     glm::vec3 eye(0, 0, 4);
-    glm::mat4 vp = glm::perspective(0.56f, 1.f, 0.1f, 10.f) * glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
+    glm::mat4 vp = glm::perspective(0.56f, 1.f, 0.1f, 10.f) *
+                   glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
     std::vector<float> red = render_red(gpu, 32, vp, eye, materials, lighting);
     float diffuse = red[16 * 32 + 16];
     printf("[ irradiance ] scene program, diffuse term at normal incidence: %.4f = %.4f x 0.96 L\n",
            diffuse, diffuse / (0.96f * l.x));
     EXPECT_NEAR(diffuse / (0.96f * l.x), 1, 0.02);
-    unsigned textures[] = {irradiance, env, lut, materials.albedo, materials.surface, materials.normal};
+    unsigned textures[] = {irradiance,      env, lut, materials.albedo, materials.surface,
+                           materials.normal};
     gl.DeleteTextures(6, textures);
 
     // Sky of radiance 1 above the horizon: n = +y sees L, n = -y nothing, a horizontal n half.
@@ -312,11 +323,11 @@ TEST(Irradiance, ConstantEnvironmentGivesLambertRadianceL)
 TEST(Prefilter, MipZeroIsTheProbeAndMipsGetSmoother)
 {
     ASSERT_TRUE(pbr_context());
-    ASSERT_TRUE(intro::init(SCENE_INTRO, 0, 0));
+    ASSERT_TRUE(intro::init(*SCENES[0], 0, 0));
     ASSERT_TRUE(pbr_context());
-    const intro::Lighting& l = intro::lighting();
-    std::vector<float> probe = read_cube(l.probe, 0, PROBE_SIZE);
-    std::vector<float> mip0 = read_cube(l.prefiltered, 0, PREFILTER_SIZE);
+    const IblMaps& l = intro::lighting();
+    std::vector<float> probe = read_cube(l.probe[0], 0, PROBE_SIZE);
+    std::vector<float> mip0 = read_cube(l.prefiltered[0], 0, PREFILTER_SIZE);
     ASSERT_EQ(probe.size(), mip0.size());
     float worst = 0, peak = 0;
     for (size_t i = 0; i < probe.size(); ++i) {
@@ -337,9 +348,10 @@ TEST(Prefilter, MipZeroIsTheProbeAndMipsGetSmoother)
     // noise environment, where no such leak exists.)
     double previous[7], variance[7];
     for (int level = 0; level < PREFILTER_LEVELS; ++level) {
-        cube_variances(l.prefiltered, level, PREFILTER_SIZE >> level, variance);
+        cube_variances(l.prefiltered[0], level, PREFILTER_SIZE >> level, variance);
         printf("[ prefilter ] room probe, mip %d (roughness %.2f): variance over the cube %.3e, "
-               "per face", level, float(level) / (PREFILTER_LEVELS - 1), variance[6]);
+               "per face",
+               level, float(level) / (PREFILTER_LEVELS - 1), variance[6]);
         for (int f = 0; f < 6; ++f) printf(" %.1e", variance[f]);
         printf("\n");
         if (level) EXPECT_LT(variance[6], previous[6]) << "mip " << level;
@@ -391,8 +403,8 @@ TEST(PointLight, InverseSquareFalloffOnLambert)
         std::vector<float> red = render_red(gpu, SIZE, vp, eye, materials, lighting);
         value[i] = red[size_t(SIZE / 2) * SIZE + SIZE / 2];
     }
-    printf("[ point light ] radiance at d = 1: %.5f, d = 2: %.5f, ratio %.4f\n", value[0],
-           value[1], value[0] / value[1]);
+    printf("[ point light ] radiance at d = 1: %.5f, d = 2: %.5f, ratio %.4f\n", value[0], value[1],
+           value[0] / value[1]);
     EXPECT_NEAR(value[0] / value[1], 4, 0.04);
     // Lambert part alone would be 0.96 / pi * I / d^2; the rough specular lobe adds to it.
     EXPECT_GT(value[0], 0.96f / 3.14159265f * 3);

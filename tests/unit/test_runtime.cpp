@@ -11,11 +11,11 @@ namespace {
 void expect_close(float expected, float actual, float tolerance, const char* what, float x)
 {
     float scale = fabsf(expected) > 1 ? fabsf(expected) : 1;
-    EXPECT_LE(fabsf(expected - actual) / scale, tolerance) << what << "(" << x << ") = " << actual
-                                                           << ", libm says " << expected;
+    EXPECT_LE(fabsf(expected - actual) / scale, tolerance)
+        << what << "(" << x << ") = " << actual << ", libm says " << expected;
 }
 
-}  // namespace
+} // namespace
 
 TEST(RuntimeMath, Trigonometry)
 {
@@ -34,7 +34,8 @@ TEST(RuntimeMath, InverseTrigonometry)
         expect_close(asinf(x), rt_asin(x), 1e-6f, "asin", x);
     }
     for (float y = -5; y <= 5; y += 0.37f)
-        for (float x = -5; x <= 5; x += 0.41f) expect_close(atan2f(y, x), rt_atan2(y, x), 1e-6f, "atan2", y);
+        for (float x = -5; x <= 5; x += 0.41f)
+            expect_close(atan2f(y, x), rt_atan2(y, x), 1e-6f, "atan2", y);
     EXPECT_FLOAT_EQ(rt_atan2(0, -1), atan2f(0, -1));
 }
 

@@ -85,6 +85,9 @@ def measure(build):
     shaders = header_strings(header) if os.path.exists(header) else {}
     map_file = os.path.join(build, "intro-unpacked.map")
     kept = open(map_file).read() if os.path.exists(map_file) else ""
+    # GNU ld lists the sections --gc-sections dropped first ("Discarded input sections"); what
+    # the exe keeps comes after "Linker script and memory map".
+    kept = kept[kept.find("Linker script and memory map"):] if kept else ""
     total_raw = total_embedded = 0
     all_text = b""
     for full in stage_files(os.path.join(ROOT, "shaders")):

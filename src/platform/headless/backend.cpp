@@ -54,8 +54,13 @@ bool create_egl(std::string& error)
         return false;
     }
     const EGLint context_attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 6,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
+        EGL_CONTEXT_MAJOR_VERSION,
+        4,
+        EGL_CONTEXT_MINOR_VERSION,
+        6,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+        EGL_NONE,
     };
     egl_context = eglCreateContext(egl_display, config, EGL_NO_CONTEXT, context_attributes);
     if (egl_context == EGL_NO_CONTEXT) {
@@ -74,8 +79,17 @@ bool create_egl(std::string& error)
 bool create_osmesa(std::string& error)
 {
     const int attributes[] = {
-        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-        OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 6, 0,
+        OSMESA_FORMAT,
+        OSMESA_RGBA,
+        OSMESA_DEPTH_BITS,
+        24,
+        OSMESA_PROFILE,
+        OSMESA_CORE_PROFILE,
+        OSMESA_CONTEXT_MAJOR_VERSION,
+        4,
+        OSMESA_CONTEXT_MINOR_VERSION,
+        6,
+        0,
     };
     osmesa_ctx = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!osmesa_ctx) {
@@ -91,7 +105,7 @@ bool create_osmesa(std::string& error)
     return load_table(osmesa_loader, "osmesa", error);
 }
 
-}  // namespace
+} // namespace
 
 const char* backend_name(Backend backend) { return backend == Backend::egl ? "egl" : "osmesa"; }
 

@@ -12,11 +12,14 @@ namespace {
 
 double now_seconds()
 {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
-const char* stage_names[STAGE_COUNT] = {"textures", "meshes", "probe", "irradiance", "prefilter",
-                                        "brdf_lut"};
+// core/intro.h's PrecalcStage, in order.
+const char* const stage_names[] = {"textures",   "meshes",    "animation", "probe",
+                                   "irradiance", "prefilter", "brdf_lut",  "scene"};
+static_assert(sizeof stage_names / sizeof *stage_names == STAGE_COUNT, "a name per stage");
 
 struct StageTimer {
     double stage_start[STAGE_COUNT + 1] = {};
@@ -33,13 +36,15 @@ bool time_stage(int stage, float, void* user)
     return true;
 }
 
-}  // namespace
+} // namespace
 
 int command_render(int argc, char** argv)
 {
     Options options;
-    if (!parse_options(argc, argv, 2, "--backend --scene --size --time --out", options)) return EXIT_USAGE;
-    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (!parse_options(argc, argv, 2, "--backend --scene --size --time --out", options))
+        return EXIT_USAGE;
+    if (!options.positional.empty())
+        return usage_error("unexpected argument " + options.positional[0]);
     if (!options.has_size) return usage_error("render needs --size WxH");
     if (options.times.empty()) return usage_error("render needs at least one --time T");
     std::string error;
@@ -49,7 +54,7 @@ int command_render(int argc, char** argv)
     for (float time : options.times) {
         render_rgb(time, options.width, options.height, rgb);
         char name[256];
-        snprintf(name, sizeof name, "/%s_%s_%dx%d_%.3f.png", options.scene_name.c_str(),
+        snprintf(name, sizeof name, "/%s_%s_%dx%d_%.3f.png", options.scene->name,
                  backend_name(options.backend), options.width, options.height, time);
         if (!write_png(options.out + name, options.width, options.height, rgb.data(), error)) {
             fprintf(stderr, "intro-headless: %s\n", error.c_str());
@@ -64,18 +69,21 @@ int command_render(int argc, char** argv)
 int command_bench(int argc, char** argv)
 {
     Options options;
-    if (!parse_options(argc, argv, 2, "--backend --scene --size --frames", options)) return EXIT_USAGE;
-    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (!parse_options(argc, argv, 2, "--backend --scene --size --frames", options))
+        return EXIT_USAGE;
+    if (!options.positional.empty())
+        return usage_error("unexpected argument " + options.positional[0]);
     if (!options.has_size) return usage_error("bench needs --size WxH");
     StageTimer timer;
     double start = now_seconds();
     if (int code = start_session(options, time_stage, &timer)) return code;
     printf("bench: %s back end, scene %s, %dx%d, %d frames\n", backend_name(options.backend),
-           options.scene_name.c_str(), options.width, options.height, options.frames);
+           options.scene->name, options.width, options.height, options.frames);
     printf("precalc total %.3f s (context and shaders included)\n",
            timer.stage_start[STAGE_COUNT] - start);
     for (int s = 0; s < STAGE_COUNT; ++s)
-        printf("  %-11s %8.3f s\n", stage_names[s], timer.stage_start[s + 1] - timer.stage_start[s]);
+        printf("  %-11s %9.4f s\n", stage_names[s],
+               timer.stage_start[s + 1] - timer.stage_start[s]);
 
     std::vector<double> ms;
     std::vector<unsigned char> rgb;
@@ -101,15 +109,16 @@ int command_info(int argc, char** argv)
 {
     Options options;
     if (!parse_options(argc, argv, 2, "--backend --scene", options)) return EXIT_USAGE;
-    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (!options.positional.empty())
+        return usage_error("unexpected argument " + options.positional[0]);
     if (int code = start_session(options, nullptr, nullptr)) return code;
     const intro::Stats& s = intro::stats();
     const ContentInfo content = content_info();
     printf("{\"scene\": \"%s\", \"duration\": %.3f, \"lights\": %d, \"textures\": %d, "
            "\"meshes\": %d, \"triangles\": %d, \"joints\": %d, \"keyframes\": %d, "
            "\"shader_bytes\": %d, \"animation_bytes\": %d, ",
-           options.scene_name.c_str(), intro::duration(), s.lights, s.textures, s.meshes,
-           s.triangles, s.joints, s.keyframes, s.shader_bytes, animation_data_bytes());
+           options.scene->name, intro::duration(), s.lights, s.textures, s.meshes, s.triangles,
+           s.joints, s.keyframes, s.shader_bytes, animation_data_bytes());
     printf("\"content\": {\"textures\": %d, \"meshes\": %d, \"bodies\": %d, \"triangles\": %d, "
            "\"joints\": %d, \"lsystem_symbols\": %d, \"generator_bytes\": %d}, ",
            content.textures, content.meshes, content.bodies, content.triangles, content.joints,

@@ -49,14 +49,15 @@ bool dump_cube(unsigned cube, int size, int levels, const std::string& dir, cons
                 snprintf(file, sizeof file, "/%s_%s_mip%d.pfm", name, face_names[face], level);
             else
                 snprintf(file, sizeof file, "/%s_%s.pfm", name, face_names[face]);
-            if (!write_rgba_as_pfm(dir + file, s, s, texels.data() + size_t(face) * s * s * 4, false))
+            if (!write_rgba_as_pfm(dir + file, s, s, texels.data() + size_t(face) * s * s * 4,
+                                   false))
                 return false;
         }
     }
     return true;
 }
 
-}  // namespace
+} // namespace
 
 int command_dump(int argc, char** argv)
 {
@@ -71,7 +72,7 @@ int command_dump(int argc, char** argv)
     std::string error;
     if (what != "brdf-lut" && !ensure_output_dir(options.out, error)) return usage_error(error);
     if (int code = start_session(options, nullptr, nullptr)) return code;
-    const intro::Lighting& l = intro::lighting();
+    const IblMaps& l = intro::lighting();
     bool ok;
     if (what == "brdf-lut") {
         std::vector<float> texels(BRDF_LUT_SIZE * BRDF_LUT_SIZE * 4);
@@ -81,11 +82,13 @@ int command_dump(int argc, char** argv)
         for (size_t i = 0; i < texels.size(); i += 4) texels[i + 2] = 0;
         ok = write_rgba_as_pfm(options.out, BRDF_LUT_SIZE, BRDF_LUT_SIZE, texels.data(), true);
     } else if (what == "probe") {
-        ok = dump_cube(l.probe, PROBE_SIZE, 1, options.out, "probe");
+        ok = dump_cube(l.probe[LIGHT_GROUP_ROOM], PROBE_SIZE, 1, options.out, "probe");
     } else if (what == "irradiance") {
-        ok = dump_cube(l.irradiance, IRRADIANCE_SIZE, 1, options.out, "irradiance");
+        ok = dump_cube(l.irradiance[LIGHT_GROUP_ROOM], IRRADIANCE_SIZE, 1, options.out,
+                       "irradiance");
     } else {
-        ok = dump_cube(l.prefiltered, PREFILTER_SIZE, PREFILTER_LEVELS, options.out, "prefilter");
+        ok = dump_cube(l.prefiltered[LIGHT_GROUP_ROOM], PREFILTER_SIZE, PREFILTER_LEVELS,
+                       options.out, "prefilter");
     }
     end_session(options);
     return ok ? EXIT_OK : EXIT_FAILED;

@@ -16,19 +16,23 @@ const Command commands[] = {
      "render [--backend egl|osmesa] [--scene NAME] --size WxH --time T [--time T ...] --out DIR"},
     {"bench", command_bench, "bench [--backend egl|osmesa] [--scene NAME] --size WxH [--frames N]"},
     {"info", command_info, "info [--backend egl|osmesa] [--scene NAME]"},
-    {"dump", command_dump, "dump brdf-lut|probe|irradiance|prefilter [--backend egl|osmesa] --out FILE.pfm|DIR"},
+    {"dump", command_dump,
+     "dump brdf-lut|probe|irradiance|prefilter [--backend egl|osmesa] --out FILE.pfm|DIR"},
     {"video", command_video,
-     "video [--backend egl|osmesa] [--scene NAME] --size WxH --fps N [--from T] [--to T] --out FILE.mp4"},
+     "video [--backend egl|osmesa] [--scene NAME] --size WxH --fps N [--from T] [--to T] --out "
+     "FILE.mp4"},
 };
 
 void print_usage(FILE* to)
 {
     fprintf(to, "usage: intro-headless COMMAND ...\n");
     for (const Command& c : commands) fprintf(to, "  intro-headless %s\n", c.usage);
-    fprintf(to, "exit codes: 0 ok, 1 failure, 2 bad command line, 3 no GL context (video: or no ffmpeg)\n");
+    fprintf(
+        to,
+        "exit codes: 0 ok, 1 failure, 2 bad command line, 3 no GL context (video: or no ffmpeg)\n");
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv)
 {

@@ -10,13 +10,6 @@
 
 namespace {
 
-struct SceneName {
-    const char* name;
-    SceneId id;
-};
-const SceneName scene_names[] = {
-    {"intro", SCENE_INTRO}, {"materials", SCENE_MATERIALS}, {"robot", SCENE_ROBOT}};
-
 bool parse_float(const char* text, float& value)
 {
     char* end = nullptr;
@@ -47,7 +40,7 @@ bool allowed_option(const char* allowed, const std::string& option)
 
 void log_to_stderr(const char* text) { fputs(text, stderr); }
 
-}  // namespace
+} // namespace
 
 int usage_error(const std::string& message)
 {
@@ -74,24 +67,30 @@ bool parse_options(int argc, char** argv, int first, const char* allowed, Option
         const char* value = argv[++i];
         float number = 0;
         if (option == "--backend") {
-            if (!strcmp(value, "egl")) options.backend = Backend::egl;
-            else if (!strcmp(value, "osmesa")) options.backend = Backend::osmesa;
-            else return usage_error(std::string("unknown back end '") + value + "' (egl, osmesa)"), false;
+            if (!strcmp(value, "egl"))
+                options.backend = Backend::egl;
+            else if (!strcmp(value, "osmesa"))
+                options.backend = Backend::osmesa;
+            else
+                return usage_error(std::string("unknown back end '") + value + "' (egl, osmesa)"),
+                       false;
         } else if (option == "--scene") {
-            bool found = false;
-            for (const SceneName& s : scene_names)
-                if (!strcmp(value, s.name)) {
-                    options.scene = s.id;
-                    options.scene_name = s.name;
-                    found = true;
-                }
-            if (!found) return usage_error(std::string("unknown scene '") + value + "' (intro, materials, robot)"), false;
+            options.scene = scene_find(value);
+            if (!options.scene) {
+                std::string names;
+                for (int i = 0; i < SCENE_COUNT; ++i)
+                    names += std::string(i ? ", " : "") + SCENES[i]->name;
+                return usage_error(std::string("unknown scene '") + value + "' (" + names + ")"),
+                       false;
+            }
         } else if (option == "--size") {
             if (!parse_size(value, options.width, options.height))
-                return usage_error(std::string("bad size '") + value + "': want WxH, each 1..8192"), false;
+                return usage_error(std::string("bad size '") + value + "': want WxH, each 1..8192"),
+                       false;
             options.has_size = true;
         } else if (option == "--time") {
-            if (!parse_float(value, number)) return usage_error(std::string("bad time '") + value + "'"), false;
+            if (!parse_float(value, number))
+                return usage_error(std::string("bad time '") + value + "'"), false;
             if (number < 0 || number > intro::duration()) {
                 char text[128];
                 snprintf(text, sizeof text, "time %s is outside the timeline [0, %.3f]", value,
@@ -102,7 +101,8 @@ bool parse_options(int argc, char** argv, int first, const char* allowed, Option
         } else if (option == "--out") {
             options.out = value;
         } else if (option == "--frames") {
-            if (!parse_float(value, number) || number < 1 || number > 100000 || number != int(number))
+            if (!parse_float(value, number) || number < 1 || number > 100000 ||
+                number != int(number))
                 return usage_error(std::string("bad frame count '") + value + "'"), false;
             options.frames = int(number);
         } else if (option == "--fps") {
@@ -149,8 +149,9 @@ int start_session(const Options& options, ProgressFn progress, void* user)
                 backend_name(options.backend), error.c_str());
         return EXIT_NO_CONTEXT;
     }
-    if (!intro::init(options.scene, progress, user)) {
-        fprintf(stderr, "intro-headless: precalc failed (%s back end)\n", backend_name(options.backend));
+    if (!intro::init(*options.scene, progress, user)) {
+        fprintf(stderr, "intro-headless: precalc failed (%s back end)\n",
+                backend_name(options.backend));
         return EXIT_FAILED;
     }
     return EXIT_OK;

@@ -1,6 +1,7 @@
 // The headless runner's shared parts: options, the GL session, exit codes.
 #pragma once
 #include "core/intro.h"
+#include "scenes/scene.h"
 #include "platform/headless/backend.h"
 #include <string>
 #include <vector>
@@ -10,8 +11,7 @@ enum ExitCode { EXIT_OK = 0, EXIT_FAILED = 1, EXIT_USAGE = 2, EXIT_NO_CONTEXT = 
 
 struct Options {
     Backend backend = Backend::egl;
-    SceneId scene = SCENE_INTRO;
-    std::string scene_name = "intro";
+    const Scene* scene = SCENES[0]; // the intro
     int width = 0, height = 0;
     bool has_size = false;
     std::vector<float> times;

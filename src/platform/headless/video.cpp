@@ -36,7 +36,8 @@ void on_signal(int signal_number) { interrupted = signal_number; }
 
 double now_seconds()
 {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 // The first executable `name` on PATH, or "" when there is none.
@@ -88,8 +89,10 @@ std::string format_clock(double seconds)
     if (!(seconds >= 0) || seconds > 359999) return "--:--";
     int s = int(seconds + 0.5);
     char text[32];
-    if (s >= 3600) snprintf(text, sizeof text, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
-    else snprintf(text, sizeof text, "%d:%02d", s / 60, s % 60);
+    if (s >= 3600)
+        snprintf(text, sizeof text, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+    else
+        snprintf(text, sizeof text, "%d:%02d", s / 60, s % 60);
     return text;
 }
 
@@ -129,14 +132,15 @@ bool write_all(int fd, const unsigned char* data, size_t size)
     return true;
 }
 
-}  // namespace
+} // namespace
 
 int command_video(int argc, char** argv)
 {
     Options options;
     if (!parse_options(argc, argv, 2, "--backend --scene --size --fps --from --to --out", options))
         return EXIT_USAGE;
-    if (!options.positional.empty()) return usage_error("unexpected argument " + options.positional[0]);
+    if (!options.positional.empty())
+        return usage_error("unexpected argument " + options.positional[0]);
     if (!options.has_size) return usage_error("video needs --size WxH");
     if (options.width % 2 || options.height % 2)
         return usage_error("video needs an even width and height (yuv420p)");
@@ -162,8 +166,7 @@ int command_video(int argc, char** argv)
     std::vector<char> name(temp.begin(), temp.end());
     name.push_back(0);
     int temp_fd = mkstemps(name.data(), 5);
-    if (temp_fd < 0)
-        return usage_error("cannot write " + options.out + ": " + strerror(errno));
+    if (temp_fd < 0) return usage_error("cannot write " + options.out + ": " + strerror(errno));
     capture.temp_path = name.data();
     mode_t mask = umask(0);
     umask(mask);
@@ -206,15 +209,46 @@ int command_video(int argc, char** argv)
     char size_text[32], fps_text[32];
     snprintf(size_text, sizeof size_text, "%dx%d", options.width, options.height);
     snprintf(fps_text, sizeof fps_text, "%.6g", double(options.fps));
-    const char* ffmpeg_argv[] = {
-        "ffmpeg", "-hide_banner", "-loglevel", "error", "-nostats", "-y",
-        "-f", "rawvideo", "-pix_fmt", "rgb24", "-video_size", size_text, "-framerate", fps_text,
-        "-i", "pipe:0",
-        "-vf", "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
-        "-c:v", "libx264", "-preset", "slow", "-crf", "18", "-profile:v", "high",
-        "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709",
-        "-color_range", "tv", "-movflags", "+faststart", "-f", "mp4", capture.temp_path.c_str(),
-        nullptr};
+    const char* ffmpeg_argv[] = {"ffmpeg",
+                                 "-hide_banner",
+                                 "-loglevel",
+                                 "error",
+                                 "-nostats",
+                                 "-y",
+                                 "-f",
+                                 "rawvideo",
+                                 "-pix_fmt",
+                                 "rgb24",
+                                 "-video_size",
+                                 size_text,
+                                 "-framerate",
+                                 fps_text,
+                                 "-i",
+                                 "pipe:0",
+                                 "-vf",
+                                 "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
+                                 "-c:v",
+                                 "libx264",
+                                 "-preset",
+                                 "slow",
+                                 "-crf",
+                                 "18",
+                                 "-profile:v",
+                                 "high",
+                                 "-colorspace",
+                                 "bt709",
+                                 "-color_primaries",
+                                 "bt709",
+                                 "-color_trc",
+                                 "bt709",
+                                 "-color_range",
+                                 "tv",
+                                 "-movflags",
+                                 "+faststart",
+                                 "-f",
+                                 "mp4",
+                                 capture.temp_path.c_str(),
+                                 nullptr};
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
@@ -260,8 +294,10 @@ int command_video(int argc, char** argv)
         gl_read_rgb_top_down(options.width, options.height, rgb.data());
         if (!write_all(capture.pipe_fd, rgb.data(), rgb.size())) {
             if (!interrupted)
-                fprintf(stderr, "%sintro-headless: ffmpeg stopped taking frames at frame %ld (%s); "
-                        "see its messages above\n", tty ? "\n" : "", i, strerror(errno));
+                fprintf(stderr,
+                        "%sintro-headless: ffmpeg stopped taking frames at frame %ld (%s); "
+                        "see its messages above\n",
+                        tty ? "\n" : "", i, strerror(errno));
             ok = false;
             break;
         }
@@ -271,7 +307,8 @@ int command_video(int argc, char** argv)
             double rate = (i + 1) / std::max(now - start, 1e-6);
             // In place on a terminal; one line per report in a log.
             fprintf(stderr, "%svideo: frame %ld/%ld  %.1f fps  %s left%s", tty ? "\r" : "", i + 1,
-                    frames, rate, format_clock((frames - i - 1) / rate).c_str(), tty ? "   " : "\n");
+                    frames, rate, format_clock((frames - i - 1) / rate).c_str(),
+                    tty ? "   " : "\n");
         }
     }
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);

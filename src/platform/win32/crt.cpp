@@ -29,7 +29,6 @@ float floorf(float x) { return rt_floor(x); }
 float ceilf(float x) { return rt_ceil(x); }
 float fmodf(float x, float y) { return rt_fmod(x, y); }
 float fabsf(float x) { return rt_fabs(x); }
-
 }
 
 void* operator new(size_t n) { return HeapAlloc(GetProcessHeap(), 0, n); }

@@ -5,11 +5,12 @@
 #include "core/intro.h"
 #include "gl/gl_api.h"
 #include "gl/gl_util.h"
+#include "scenes/scene.h"
 
 // From WGL_ARB_create_context / _profile (wglext.h is not needed for four constants).
-#define WGL_CONTEXT_MAJOR_VERSION_ARB 0x2091
-#define WGL_CONTEXT_MINOR_VERSION_ARB 0x2092
-#define WGL_CONTEXT_PROFILE_MASK_ARB 0x9126
+#define WGL_CONTEXT_MAJOR_VERSION_ARB    0x2091
+#define WGL_CONTEXT_MINOR_VERSION_ARB    0x2092
+#define WGL_CONTEXT_PROFILE_MASK_ARB     0x9126
 #define WGL_CONTEXT_CORE_PROFILE_BIT_ARB 0x0001
 typedef HGLRC(WINAPI* CreateContextAttribsFn)(HDC, HGLRC, const int*);
 
@@ -79,8 +80,26 @@ static void create_window(bool windowed, bool visible)
 static void create_context()
 {
     static const PIXELFORMATDESCRIPTOR pfd = {
-        sizeof(PIXELFORMATDESCRIPTOR), 1, PFD_DRAW_TO_WINDOW | PFD_SUPPORT_OPENGL | PFD_DOUBLEBUFFER,
-        PFD_TYPE_RGBA, 32, 0, 0, 0, 0, 0, 0, 8, 0, 0, 0, 0, 0, 0, 24, 8,
+        sizeof(PIXELFORMATDESCRIPTOR),
+        1,
+        PFD_DRAW_TO_WINDOW | PFD_SUPPORT_OPENGL | PFD_DOUBLEBUFFER,
+        PFD_TYPE_RGBA,
+        32,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+        8,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+        24,
+        8,
     };
     SetPixelFormat(dc, ChoosePixelFormat(dc, &pfd), &pfd);
     // A legacy context first: wglGetProcAddress needs one current to find the 4.6 creator.
@@ -88,8 +107,13 @@ static void create_context()
     opengl32 = GetModuleHandleA("opengl32.dll");
     CreateContextAttribsFn create = (CreateContextAttribsFn)load_gl("wglCreateContextAttribsARB");
     static const int attributes[] = {
-        WGL_CONTEXT_MAJOR_VERSION_ARB, 4, WGL_CONTEXT_MINOR_VERSION_ARB, 6,
-        WGL_CONTEXT_PROFILE_MASK_ARB, WGL_CONTEXT_CORE_PROFILE_BIT_ARB, 0,
+        WGL_CONTEXT_MAJOR_VERSION_ARB,
+        4,
+        WGL_CONTEXT_MINOR_VERSION_ARB,
+        6,
+        WGL_CONTEXT_PROFILE_MASK_ARB,
+        WGL_CONTEXT_CORE_PROFILE_BIT_ARB,
+        0,
     };
     HGLRC context = create ? create(dc, 0, attributes) : 0;
     if (!context || !wglMakeCurrent(dc, context) || gl_load(load_gl, 0))
@@ -146,7 +170,7 @@ static void capture(const char* args)
 
     create_window(true, false);
     create_context();
-    if (!intro::init(SCENE_INTRO, 0, 0)) fail("precalc failed");
+    if (!intro::init(*SCENES[0], 0, 0)) fail("precalc failed");
     RenderTarget target = gl_render_target(GL_RGBA8, width, height, false);
     gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     Viewport all = {0, 0, width, height};
@@ -202,14 +226,14 @@ extern "C" void __stdcall entry()
     create_window(windowed, true);
     ShowCursor(FALSE);
     create_context();
-    if (!intro::init(SCENE_INTRO, draw_progress, 0)) fail("precalc failed");
+    if (!intro::init(*SCENES[0], draw_progress, 0)) fail("precalc failed");
 
     double start = seconds_now();
     float end = intro::duration();
     for (;;) {
         pump_messages();
         float t = float(seconds_now() - start);
-        if (t >= end) break;  // plays once, no loop
+        if (t >= end) break; // plays once, no loop
         RECT client;
         GetClientRect(window, &client);
         screen.width = client.right;

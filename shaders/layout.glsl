@@ -1,0 +1,66 @@
+// The one layout of the C++ <-> GLSL interface: every attribute and varying location, uniform
+// location, texture/image binding and uniform array size. Included by the shaders
+// (`#include "layout.glsl"`) and by C++ alike (src/render, src/precompute), so it holds nothing
+// but #defines and comments: valid in both languages. glslmin expands the defines into the
+// literals, so the names cost the exe no byte. tests/unit/test_layout.cpp reads the linked
+// programs' interfaces back from GL and checks that each name sits where this file says.
+
+// ---- sizes --------------------------------------------------------------------------------------
+#define LAYOUT_JOINT_COUNT 23 // == JOINT_COUNT (src/animation/rig.h checks it)
+#define LIGHT_MAX 16          // point lights the scene program takes per draw
+
+// ---- vertex attributes: the Vertex layout (src/content/mesh.h, src/render/gpu_mesh.cpp) ------
+#define ATTR_POSITION 0
+#define ATTR_NORMAL 1
+#define ATTR_TANGENT 2
+#define ATTR_UV 3
+#define ATTR_WEIGHTS 4
+#define ATTR_JOINTS 5
+#define ATTR_MATERIAL 6
+#define ATTR_COUNT 7
+
+// ---- scene program: scene.vert + scene.frag (src/render/scene_pass.cpp) ----------------------
+#define U_SCENE_VIEW_PROJECTION 0// mat4
+#define U_SCENE_SKINNED 1       // int
+#define U_SCENE_EYE 2           // vec3
+#define U_SCENE_LIGHT_COUNT 3    // int
+#define U_SCENE_IBL 4           // vec2: scale of the room's and the corridor's probe
+#define U_SCENE_PREFILTER_LOD 5  // float
+#define U_SCENE_PROBE_SPLIT 6    // float
+#define U_SCENE_JOINTS 8         // mat4[LAYOUT_JOINT_COUNT]: 8 .. 30
+#define U_SCENE_LIGHTS 40        // vec4[LIGHT_MAX]: 40 .. 55
+// scene.vert -> scene.frag
+#define VARY_POSITION 0
+#define VARY_NORMAL 1
+#define VARY_TANGENT 2
+#define VARY_UV 3
+#define VARY_MATERIAL 4
+#define FRAG_COLOR 0 // every fragment program's one output
+// texture units
+#define TEX_ALBEDO 0
+#define TEX_SURFACE 1
+#define TEX_NORMAL 2
+#define TEX_IRRADIANCE 3
+#define TEX_PREFILTERED 4
+#define TEX_BRDF_LUT 5
+#define TEX_CORRIDOR_IRRADIANCE 6
+#define TEX_CORRIDOR_PREFILTERED 7
+#define TEX_SCENE_COUNT 8
+
+// ---- full-screen passes: post.vert + post.frag / sky.frag (src/render/post_pass.cpp, sky) ----
+#define VARY_SCREEN_UV 0
+#define U_POST_EXPOSURE 0             // float
+#define TEX_POST_HDR 0
+#define U_SKY_INVERSE_VIEW_PROJECTION 1 // mat4
+#define TEX_SKY_ENVIRONMENT 0
+
+// ---- IBL compute programs (src/precompute/ibl.cpp) ---------------------------------------------
+#define IMG_IBL_OUT 0          // image unit every IBL program writes
+#define TEX_IBL_ENVIRONMENT 0  // the environment cube irradiance and prefilter read
+#define U_IRRADIANCE_LOD 0     // float: environment mip sampled
+#define U_IRRADIANCE_PHI_STEPS 1   // int
+#define U_IRRADIANCE_THETA_STEPS 2 // int
+#define U_PREFILTER_ROUGHNESS 0 // float
+#define U_PREFILTER_SAMPLES 1  // int
+#define U_PREFILTER_ENVIRONMENT_SIZE 2 // float
+#define U_BRDF_LUT_SAMPLES 0   // int

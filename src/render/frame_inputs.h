@@ -1,0 +1,25 @@
+// Everything one frame needs: a scene evaluates it for an instant (src/scenes), the passes read
+// it (src/render). Plain data: no pass asks the story or the scene anything else.
+#pragma once
+#include "animation/rig.h"
+#include "content/lights.h"
+#include <glm/glm.hpp>
+
+struct FrameInputs {
+    // The camera.
+    glm::vec3 eye;
+    glm::mat4 view; // world to camera
+    float fov_y;    // radians
+    float near_plane, far_plane;
+    // The robot's skeleton: skinning matrices (world from bind) for the skinned drawables.
+    glm::mat4 joints[JOINT_COUNT];
+    // Point lights: xyz = position, w = intensity now; light_count of them.
+    glm::vec4 lights[LIGHT_MAX];
+    int light_count;
+    // Image based lighting: scale of each group's probe (its lights' share now, 0: none), and
+    // the z where the corridor's probe takes over (huge: the room's probe only).
+    float ibl[LIGHT_GROUP_COUNT];
+    float probe_split;
+    // Radiance scale before the tone curve.
+    float exposure;
+};

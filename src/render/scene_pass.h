@@ -1,0 +1,29 @@
+// The scene pass: the PBR scene program (shaders/scene.vert + scene.frag) drawing the world's
+// drawables into the frame's HDR target. Its pieces (render_scene_begin, render_mesh) also
+// serve the probe pass and the tests.
+#pragma once
+#include "render/frame_targets.h"
+#include "render/frame_inputs.h"
+#include "render/world.h"
+
+// What the scene program lights with.
+struct SceneLighting {
+    const glm::vec4* lights; // xyz = position, w = intensity (radiant intensity, W/sr-like)
+    int light_count;         // <= LIGHT_MAX
+    // Probe 0 (room) and 1 (corridor): 0 where the scale is 0.
+    unsigned irradiance[LIGHT_GROUP_COUNT], prefiltered[LIGHT_GROUP_COUNT], brdf_lut;
+    float ibl[LIGHT_GROUP_COUNT]; // scale of each probe's image based term (0: lights only)
+    float probe_split;            // z where probe 1 takes over (1 m blend); huge: probe 0 only
+};
+
+// Compiles the scene program; false if it failed.
+bool scene_pass_init();
+// The pass: clears the HDR target, draws the sky (if the world has one) and the drawables.
+void scene_pass(const World& world, const FrameInputs& frame, FrameTargets& targets);
+
+// Binds the scene program, camera, lights and textures for the render_mesh calls that follow,
+// with depth test on, into the bound framebuffer.
+void render_scene_begin(const glm::mat4& view_projection, glm::vec3 eye, const Materials& materials,
+                        const SceneLighting& lighting);
+// `joints` (JOINT_COUNT skinning matrices) for a skinned mesh, null for a static one.
+void render_mesh(const GpuMesh& mesh, const glm::mat4* joints);
