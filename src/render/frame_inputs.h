@@ -22,4 +22,10 @@ struct FrameInputs {
     float probe_split;
     // Radiance scale before the tone curve.
     float exposure;
+
+    // ---- the look (issue 13: emission, exposure per space, ...): fields added here ----------
+
+    // ---- direction (issue 14: fades, cards, the robot's view HUD, ...): fields added here ----
+
+    // ---- music (issue 12: the song's position, ...): fields added here ----------------------
 };
