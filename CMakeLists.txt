@@ -7,6 +7,9 @@
 #   intro-headless         the native runner (EGL / OSMesa)
 cmake_minimum_required(VERSION 3.20)
 project(intro C CXX)
+if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
+    enable_language(RC) # the fallback exe's manifest
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,13 +55,15 @@ function(intro_shader_header dir minified)
         COMMENT "Embedding shaders (${dir})")
 endfunction()
 
-# intro_variant(NAME target KIND win32-exe|library SHADERS minified|readable [SWITCHES ...])
+# intro_variant(NAME target KIND win32-exe|library SHADERS minified|readable [ORDINARY]
+#               [SWITCHES ...])
 # The one way a build of the intro is made: the core (plus the test scenes where
 # INTRO_EXTRA_SCENES=1), the embedded shaders in the form asked for, and the switches of
 # src/config.h, each independent. A win32-exe also gets the runtime and the Win32 platform;
-# a library is what the native runner and the tests link.
+# a library is what the native runner and the tests link. ORDINARY (win32-exe): linked as a
+# plain exe is, not for size: relocations, ASLR, DEP, a manifest (the compo package's fallback).
 function(intro_variant)
-    cmake_parse_arguments(V "" "NAME;KIND;SHADERS" "SWITCHES" ${ARGN})
+    cmake_parse_arguments(V "ORDINARY" "NAME;KIND;SHADERS" "SWITCHES" ${ARGN})
     set(gen ${CMAKE_BINARY_DIR}/gen-${V_NAME})
     if(V_SHADERS STREQUAL "minified")
         intro_shader_header(${gen} TRUE)
@@ -72,6 +77,11 @@ function(intro_variant)
         list(APPEND sources ${EXTRA_SCENE_SOURCES})
     endif()
     if(V_KIND STREQUAL "win32-exe")
+        set(link_flags ${LINK_FLAGS})
+        if(V_ORDINARY)
+            set(link_flags ${ORDINARY_LINK_FLAGS})
+            list(APPEND sources ${CMAKE_SOURCE_DIR}/src/platform/win32/fallback/fallback.rc)
+        endif()
         add_executable(${V_NAME} WIN32 ${sources} ${RUNTIME_SOURCES}
             ${CMAKE_SOURCE_DIR}/src/platform/win32/main.cpp
             ${CMAKE_SOURCE_DIR}/src/platform/win32/crt.cpp)
@@ -79,7 +89,7 @@ function(intro_variant)
             ${CMAKE_SOURCE_DIR}/shaders ${gen} ${CMAKE_BINARY_DIR}/glm-only)
         target_compile_definitions(${V_NAME} PRIVATE ${V_SWITCHES})
         target_compile_options(${V_NAME} PRIVATE ${SIZE_FLAGS})
-        target_link_options(${V_NAME} PRIVATE ${LINK_FLAGS}
+        target_link_options(${V_NAME} PRIVATE ${link_flags}
             -Wl,-Map,${INTRO_OUTPUT_DIR}/${V_NAME}.map)
         target_link_libraries(${V_NAME} PRIVATE kernel32 user32 gdi32 opengl32)
         set_target_properties(${V_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${INTRO_OUTPUT_DIR})
@@ -95,7 +105,7 @@ function(intro_variant)
 endfunction()
 
 # The switches of the builds that a person or a test reads from (src/config.h).
-set(HOST_SWITCHES INTRO_DIAGNOSTICS=1 INTRO_EXTRA_SCENES=1 INTRO_STATS=1)
+set(HOST_SWITCHES INTRO_LOG=1 INTRO_HOST_GL=1 INTRO_EXTRA_SCENES=1 INTRO_STATS=1)
 
 if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
     # ==== Win32 exes (configured from the native build, see ExternalProject below) ===========
@@ -117,10 +127,17 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
         -Wl,--disable-dynamicbase -Wl,--image-base,0x400000 -Wl,--disable-reloc-section
         # The whole stack committed up front: frames are not probed (-mno-stack-arg-probe).
         -Xlinker --stack -Xlinker 0x200000,0x200000)
+    # The fallback: the same code linked as an ordinary exe (antivirus tools flag packed exes
+    # with fixed bases and no relocations; this one is not size-judged).
+    set(ORDINARY_LINK_FLAGS
+        -nostdlib -s -Wl,-e,_entry@0 -Wl,--subsystem,windows -Wl,--gc-sections
+        -Wl,--dynamicbase -Wl,--nxcompat
+        -Xlinker --stack -Xlinker 0x200000,0x200000)
 
     # The compo exe, and the same build with /capture: the Wine tests check what the compo runs.
     intro_variant(NAME intro-unpacked KIND win32-exe SHADERS minified)
-    intro_variant(NAME intro-test-unpacked KIND win32-exe SHADERS minified SWITCHES INTRO_CAPTURE=1)
+    intro_variant(NAME intro-test-unpacked KIND win32-exe SHADERS minified SWITCHES INTRO_CAPTURE=1 INTRO_LOG=1)
+    intro_variant(NAME intro-fallback KIND win32-exe SHADERS minified ORDINARY)
     return()
 endif()
 
@@ -162,6 +179,7 @@ ExternalProject_Add(win32
     BUILD_ALWAYS TRUE
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${CMAKE_BINARY_DIR}/intro-unpacked.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe
+                     ${CMAKE_BINARY_DIR}/intro-fallback.exe
                      ${CMAKE_BINARY_DIR}/intro-unpacked.map ${CMAKE_BINARY_DIR}/intro-test-unpacked.map)
 
 # ---- the final exes: packed by our own packer (tools/pack) --------------------------------------

@@ -15,9 +15,8 @@
 #define ATTR_TANGENT 2
 #define ATTR_UV 3
 #define ATTR_WEIGHTS 4
-#define ATTR_JOINTS 5
-#define ATTR_MATERIAL 6
-#define ATTR_COUNT 7
+#define ATTR_JOINTS 5 // uvec4: three joint ids, .w the material
+#define ATTR_COUNT 6
 
 // ---- scene program: scene.vert + scene.frag (src/render/scene_pass.cpp) ----------------------
 #define U_SCENE_VIEW_PROJECTION 0// mat4

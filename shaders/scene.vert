@@ -8,8 +8,7 @@ layout(location = ATTR_NORMAL) in vec3 in_normal;
 layout(location = ATTR_TANGENT) in vec3 in_tangent;
 layout(location = ATTR_UV) in vec2 in_uv;
 layout(location = ATTR_WEIGHTS) in vec3 in_weights;
-layout(location = ATTR_JOINTS) in uvec3 in_joints;
-layout(location = ATTR_MATERIAL) in uint in_material;
+layout(location = ATTR_JOINTS) in uvec4 in_joints; // .xyz joint ids, .w the material
 
 layout(location = U_SCENE_VIEW_PROJECTION) uniform mat4 u_view_projection;
 layout(location = U_SCENE_SKINNED) uniform int u_skinned;
@@ -35,6 +34,6 @@ void main()
     v_normal = mat3(skin) * in_normal;
     v_tangent = mat3(skin) * in_tangent;
     v_uv = in_uv;
-    v_material = in_material;
+    v_material = in_joints.w;
     gl_Position = u_view_projection * world;
 }

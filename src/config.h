@@ -5,8 +5,8 @@
 // ---- build switches, set by CMakeLists.txt's intro_variant() per build ----------------------
 // Each is independent; the defaults are the compo exe's (build/intro.exe). What each build sets:
 //   intro.exe           (none)
-//   intro-test.exe      INTRO_CAPTURE                    the compo build plus /capture
-//   intro-headless, tests INTRO_DIAGNOSTICS INTRO_EXTRA_SCENES INTRO_STATS
+//   intro-test.exe      INTRO_CAPTURE INTRO_LOG          the compo build plus /capture and a log
+//   intro-headless, tests INTRO_LOG INTRO_HOST_GL INTRO_EXTRA_SCENES INTRO_STATS
 // Whether the embedded shaders are minified is not a C switch: the variant picks which header
 // tools/glslmin generates (CMakeLists.txt, `SHADERS minified|readable`).
 // Costs: the packer's compressed stream (code + data, `pack --fast`) of the compo exe with the
@@ -16,11 +16,16 @@
 #ifndef INTRO_CAPTURE
 #define INTRO_CAPTURE 0
 #endif
-// GL info logs and error strings reach the log sink, and the host-only GL entry points
-// (read-backs, timing, renderer name) are loaded: only where a person or a test reads them.
-// +143 bytes (info logs, error checks, six GL names).
-#ifndef INTRO_DIAGNOSTICS
-#define INTRO_DIAGNOSTICS 0
+// A log the makers read: the driver's info log of a rejected shader and the first frame's timing
+// go to the log sink (the runner's stderr; intro-test.exe writes intro-test.log beside itself).
+// The compo exe checks every program too, but only says so in its message box.
+#ifndef INTRO_LOG
+#define INTRO_LOG 0
+#endif
+// The GL entry points only the runner and the tests call (read-backs, timing, renderer name,
+// debug output) join the GL table: +?? bytes.
+#ifndef INTRO_HOST_GL
+#define INTRO_HOST_GL 0
 #endif
 // The test scenes of src/scenes/ beyond the intro (materials, robot): their rows in the scene
 // table (src/scenes/scene_table.cpp) and their translation units (src/scenes/extra/): +1,516

@@ -9,7 +9,7 @@ struct Vertex {
     glm::vec3 tangent; // along +u; the bitangent is rebuilt in the shader by a cross product
     glm::vec2 uv;
     glm::vec3 weights;       // skinning weights, sum to one
-    unsigned char joints[3]; // skinning joint ids
+    unsigned char joints[3]; // skinning joint ids (with `material`: one uvec4 attribute)
     unsigned char material;  // index into the material table (render/materials)
 };
 

@@ -7,7 +7,7 @@ extern void (*log_sink)(const char* text);
 
 inline void log_text(const char* text)
 {
-#if INTRO_DIAGNOSTICS
+#if INTRO_LOG
     if (log_sink) log_sink(text);
 #else
     (void)text;

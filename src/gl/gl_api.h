@@ -23,6 +23,7 @@
     X(Clear, PFNGLCLEARPROC)                                                                       \
     X(ClearColor, PFNGLCLEARCOLORPROC)                                                             \
     X(ReadPixels, PFNGLREADPIXELSPROC)                                                             \
+    X(Finish, PFNGLFINISHPROC)                                                                     \
     X(PixelStorei, PFNGLPIXELSTOREIPROC)                                                           \
     X(DrawArrays, PFNGLDRAWARRAYSPROC)                                                             \
     X(DrawElements, PFNGLDRAWELEMENTSPROC)                                                         \
@@ -70,19 +71,19 @@
     X(DispatchCompute, PFNGLDISPATCHCOMPUTEPROC)                                                   \
     X(MemoryBarrier, PFNGLMEMORYBARRIERPROC)
 
-// Entry points only the runner and the tests call (read-backs, timing, renderer names): in the
-// builds with diagnostics, kept out of the compo exe's name table.
+// Entry points only the runner and the tests call (read-backs, timing, renderer names, debug
+// output): kept out of the exes' name tables (INTRO_HOST_GL).
 #include "config.h"
-#if !INTRO_DIAGNOSTICS
+#if !INTRO_HOST_GL
 #define GL_FUNCTIONS_HOST(X)
 #else
 #define GL_FUNCTIONS_HOST(X)                                                                       \
     X(GetString, PFNGLGETSTRINGPROC)                                                               \
     X(GetError, PFNGLGETERRORPROC)                                                                 \
-    X(Finish, PFNGLFINISHPROC)                                                                     \
     X(GetNamedBufferSubData, PFNGLGETNAMEDBUFFERSUBDATAPROC)                                       \
     X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                                                     \
-    X(GetTextureImage, PFNGLGETTEXTUREIMAGEPROC)
+    X(GetTextureImage, PFNGLGETTEXTUREIMAGEPROC)                                                   \
+    X(DebugMessageCallback, PFNGLDEBUGMESSAGECALLBACKPROC)
 #endif
 
 struct GlApi {

@@ -8,7 +8,7 @@ static unsigned compile_stage(unsigned program, GLenum stage, const char* source
     unsigned shader = gl.CreateShader(stage);
     gl.ShaderSource(shader, 1, &source, 0);
     gl.CompileShader(shader);
-#if INTRO_DIAGNOSTICS
+#if INTRO_LOG // the compiler's words; the compo exe learns of a failure from the link status
     int ok = 0;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
@@ -23,20 +23,23 @@ static unsigned compile_stage(unsigned program, GLenum stage, const char* source
     return shader;
 }
 
+// Every program's link status is checked, the compo exe's too: a driver that refuses a shader
+// (a GLSL version it lacks, a construct it rejects) links nothing, and a program name that
+// links nothing draws black for 80 s. Zero tells the caller, who says so.
 static unsigned link(unsigned program)
 {
     gl.LinkProgram(program);
-#if INTRO_DIAGNOSTICS
     int ok = 0;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
+#if INTRO_LOG
         char info[4096];
         gl.GetProgramInfoLog(program, sizeof info, 0, info);
         log_text("program link failed:\n");
         log_text(info);
+#endif
         return 0;
     }
-#endif
     return program;
 }
 

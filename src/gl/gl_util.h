@@ -3,7 +3,8 @@
 #include "gl/gl_api.h"
 
 // Compiles and links a program from one source per stage (0 to skip a stage). Returns 0 on
-// failure, after logging the info log where INTRO_DIAGNOSTICS is on.
+// failure (a stage that did not compile or a program that did not link), after logging the
+// driver's info log where INTRO_LOG is on.
 unsigned gl_program(const char* vertex, const char* fragment);
 unsigned gl_compute_program(const char* compute);
 

@@ -20,17 +20,21 @@ GpuMesh gpu_mesh_upload(const Mesh& mesh)
     gl.VertexArrayElementBuffer(va, gpu.index_buffer);
     // attributes[i] feeds location i: the table is in shaders/layout.glsl's ATTR_* order.
     static_assert(ATTR_POSITION == 0 && ATTR_NORMAL == 1 && ATTR_TANGENT == 2 && ATTR_UV == 3 &&
-                      ATTR_WEIGHTS == 4 && ATTR_JOINTS == 5 && ATTR_MATERIAL == 6 &&
-                      ATTR_COUNT == 7,
+                      ATTR_WEIGHTS == 4 && ATTR_JOINTS == 5 && ATTR_COUNT == 6,
                   "attributes[] below lists the Vertex fields in location order");
+    // The three joint ids and the material byte are one 4 x 8-bit fetch: AMD and Intel have no
+    // 3 x 8-bit vertex format (the driver would emulate it), and 1-byte attributes at
+    // unaligned offsets are slow paths too (tests/unit/test_vertex_format.cpp checks this).
+    static_assert(offsetof(Vertex, material) == offsetof(Vertex, joints) + 3 &&
+                      offsetof(Vertex, joints) % 4 == 0,
+                  "joints[3] and material are one aligned 4-byte attribute");
     struct Attribute {
         unsigned char size, type_is_byte, offset;
     };
     static const Attribute attributes[] = {
         {3, 0, offsetof(Vertex, position)}, {3, 0, offsetof(Vertex, normal)},
         {3, 0, offsetof(Vertex, tangent)},  {2, 0, offsetof(Vertex, uv)},
-        {3, 0, offsetof(Vertex, weights)},  {3, 1, offsetof(Vertex, joints)},
-        {1, 1, offsetof(Vertex, material)},
+        {3, 0, offsetof(Vertex, weights)},  {4, 1, offsetof(Vertex, joints)},
     };
     for (unsigned i = 0; i < sizeof attributes / sizeof *attributes; ++i) {
         gl.EnableVertexArrayAttrib(va, i);

@@ -31,6 +31,10 @@ for exe in sys.argv[1:]:
     tls = pe.OPTIONAL_HEADER.DATA_DIRECTORY[pefile.DIRECTORY_ENTRY["IMAGE_DIRECTORY_ENTRY_TLS"]]
     check(tls.VirtualAddress == 0, f"{exe}: no TLS directory")
     check(not pe.OPTIONAL_HEADER.DllCharacteristics & 0x40, f"{exe}: no dynamic base (fixed at 0x{pe.OPTIONAL_HEADER.ImageBase:x})")
+    imported = {(d.dll.decode().lower(), i.name.decode()) for d in getattr(pe, "DIRECTORY_ENTRY_IMPORT", [])
+                for i in d.imports if i.name}
+    check(("user32.dll", "SetProcessDPIAware") in imported,
+          f"{exe}: imports user32!SetProcessDPIAware (DPI-aware: the real desktop size at 125 %/150 %)")
     if hasattr(pe, "DIRECTORY_ENTRY_IMPORT"):
         crt = [i.name.decode() for d in pe.DIRECTORY_ENTRY_IMPORT for i in d.imports if i.name and
                i.name.decode() in ("malloc", "printf", "memset", "memcpy", "sinf", "_initterm", "__getmainargs")]

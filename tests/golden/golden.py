@@ -91,7 +91,8 @@ def render(runner, backend, rows, out):
     for r in rows:
         groups.setdefault((r.scene, r.size), []).append(r)
     for (scene, size), group in groups.items():
-        cmd = [runner, "render", "--backend", backend, "--scene", scene, "--size", size, "--out", out]
+        cmd = [runner, "render", "--backend", backend, "--scene", scene, "--size", size, "--out", out,
+               "--gl-debug"]  # a GL error or performance warning fails the frame
         for r in group:
             cmd += ["--time", f"{r.time:.3f}"]
         result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

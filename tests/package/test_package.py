@@ -304,7 +304,7 @@ def check_package(args, work, video):
     check(result.stdout.strip() == zip_path, "printed %r, want %s" % (result.stdout.strip(), zip_path))
     want = ["test.exe", "test-unpacked.exe", "test.nfo", "test.png"] + (["test-1080p60.mp4"] if video else [])
     check(sorted(os.listdir(out)) == sorted(want), "package holds %s, want %s" % (sorted(os.listdir(out)), sorted(want)))
-    for name, source in (("test.exe", "intro.exe"), ("test-unpacked.exe", "intro-unpacked.exe")):
+    for name, source in (("test.exe", "intro.exe"), ("test-unpacked.exe", "intro-fallback.exe")):
         with open(os.path.join(out, name), "rb") as a, open(os.path.join(build, source), "rb") as b:
             check(a.read() == b.read(), "%s differs from build/%s" % (name, source))
     exe_size = os.path.getsize(os.path.join(out, "test.exe"))

@@ -95,8 +95,7 @@ TEST_F(Layout, SceneProgram)
                      {"in_tangent", ATTR_TANGENT},
                      {"in_uv", ATTR_UV},
                      {"in_weights", ATTR_WEIGHTS},
-                     {"in_joints", ATTR_JOINTS},
-                     {"in_material", ATTR_MATERIAL}},
+                     {"in_joints", ATTR_JOINTS}},
                     "scene inputs");
     check_interface(q, p, GL_PROGRAM_OUTPUT, {{"out_color", FRAG_COLOR}}, "scene outputs");
     check_interface(q, p, GL_UNIFORM,

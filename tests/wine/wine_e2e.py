@@ -1,14 +1,25 @@
 #!/usr/bin/python3
-"""The exe for real under 32-bit Wine on Xvfb with Mesa:
+"""The exe for real under 32-bit Wine on Xvfb with Mesa, as a compo machine would meet it:
 1. `intro.exe /w` shows the intro: a screenshot a few seconds in is not black and its mean colour
    is within MEAN_BOUND of a headless frame of about the same instant (the exact instant under
    Wine is unknown, so the closest of the headless frames over the first seconds counts);
-2. Escape, after focusing the window, quits with exit code 0 within 5 s;
+   Escape, after focusing the window, quits with exit code 0 within 3 s (at once, on a quiet
+   machine: 0.1-0.3 s);
+2. Alt-F4 quits with 0, and so does closing the window (WM_DELETE_WINDOW, what a window
+   manager's close button sends); Wine's WGL trace shows the exe asked for vsync;
 3. with MESA_GL_VERSION_OVERRIDE=3.3 the exe shows its message box; the test presses Return in
-   it (xdotool) and expects exit code 1.
-usage: wine_e2e.py BUILD_DIR EXE"""
+   it (xdotool) and expects exit code 1;
+4. with MESA_GLSL_VERSION_OVERRIDE=450 (a 4.6 context whose compiler rejects `#version 460`:
+   a driver refusing the shaders) the exe shows its message box and exits with 1 instead of
+   playing 80 s of black; LOG_EXE (intro-test.exe) also writes the driver's info log beside
+   itself (Mesa then compiles each stage but refuses to link: "vertex shader lacks `main'");
+5. LOG_EXE's log says when the first frames were presented after the clock started: the t = 0
+   frame within FIRST_FRAME_BOUND frame intervals (the warm-up frame paid the first-draw costs);
+6. FALLBACK_EXE (the ordinary exe of the compo package) shows the scene and Escape quits too.
+usage: wine_e2e.py BUILD_DIR EXE LOG_EXE FALLBACK_EXE"""
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -25,6 +36,7 @@ SHOT_AFTER = 6.0        # seconds after the window appears, at the earliest
 SHOT_DEADLINE = 60.0    # ... and at the latest
 BLACK = 8.0             # a mean colour below this in every channel: black or the loading bar
 HEADLESS_SPAN = 15.0    # headless instants 0, 0.5, ... up to this (precalc + start-up vary)
+FIRST_FRAME_BOUND = 1.5 # the first present, in median frame intervals after the clock's start
 
 
 def windows(env, name="intro"):
@@ -52,14 +64,25 @@ def wait_exit(proc, timeout):
         return None
 
 
-def main():
-    build, exe = sys.argv[1], os.path.abspath(sys.argv[2])
-    env = wine_env(build)
-    out = tempfile.mkdtemp(prefix="wine-e2e-", dir=build)
-    runner = os.path.join(build, "intro-headless")
+def start(env, exe, *args):
+    return subprocess.Popen(["wine", exe, *args], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
 
-    # 1. It runs and shows the scene.
-    proc = subprocess.Popen(["wine", exe, "/w"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+def expect_exit(proc, code, timeout, what):
+    t0 = time.time()
+    got = wait_exit(proc, timeout)
+    if got is None:
+        proc.kill()
+        sys.exit(f"FAIL: {what}: the exe did not exit within {timeout} s")
+    print(f"{what}: exit code {got} after {time.time() - t0:.2f} s")
+    if got != code:
+        sys.exit(f"FAIL: {what}: exit code {got}, want {code}")
+
+
+def shows_the_scene_and_escape_quits(env, build, exe, out):
+    runner = os.path.join(build, "intro-headless")
+    proc = start(env, exe, "/w")
     window = wait_window(env, proc)[0]
     # The first seconds show the loading bar on black; precalc time under Wine varies with the
     # machine's load, so look every second from SHOT_AFTER on until the scene shows (or time out).
@@ -79,17 +102,10 @@ def main():
     if mean.max() < BLACK:
         proc.kill()
         sys.exit(f"FAIL: the window is still black (or only the loading bar) after {SHOT_DEADLINE} s")
-    # 2. Escape quits with exit code 0 (right after the screenshot: the intro must still run).
+    # Escape quits with exit code 0 (right after the screenshot: the intro must still run).
     subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
     subprocess.run(["xdotool", "key", "Escape"], env=env, check=True)
-    t0 = time.time()
-    code = wait_exit(proc, 5)
-    if code is None:
-        proc.kill()
-        sys.exit("FAIL: Escape did not quit within 5 s")
-    print(f"Escape: exit code {code} after {time.time() - t0:.2f} s")
-    if code != 0:
-        sys.exit("FAIL: exit code after Escape is not 0")
+    expect_exit(proc, 0, 3, "Escape")
 
     info = json.loads(subprocess.run([runner, "info"], stdout=subprocess.PIPE, check=True, text=True).stdout)
     times = [0.5 * i for i in range(int(2 * min(HEADLESS_SPAN, info["duration"])) + 1)]
@@ -108,26 +124,120 @@ def main():
     if best[0] > MEAN_BOUND:
         sys.exit("FAIL: the screenshot does not resemble the headless frames")
 
-    # 3. No OpenGL 4.6: message box, exit code 1.
-    env33 = dict(env, MESA_GL_VERSION_OVERRIDE="3.3", MESA_GLSL_VERSION_OVERRIDE="330")
-    proc = subprocess.Popen(["wine", exe, "/w"], env=env33, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+def alt_f4_quits_and_vsync_was_asked(env, exe):
+    """Alt-F4 quits with 0. The same run traces Wine's WGL (WINEDEBUG=+wgl): the exe asked for a
+    swap interval of 1 (vsync; AMD's default is off unless asked)."""
+    log = tempfile.TemporaryFile(mode="w+")
+    proc = subprocess.Popen(["wine", exe, "/w"], env=dict(env, WINEDEBUG="+wgl"),
+                            stdout=subprocess.DEVNULL, stderr=log, text=True)
+    window = wait_window(env, proc)[0]
+    time.sleep(2)
+    subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
+    subprocess.run(["xdotool", "key", "alt+F4"], env=env, check=True)
+    expect_exit(proc, 0, 3, "Alt-F4")
+    log.seek(0)
+    calls = [l.strip() for l in log if "wglSwapIntervalEXT" in l]
+    print(f"WGL trace: {calls[:2]}")
+    if not any(l.endswith("wglSwapIntervalEXT (1)") for l in calls):
+        sys.exit("FAIL: the exe did not call wglSwapIntervalEXT(1)")
+
+
+def closing_the_window_quits(env, exe):
+    from Xlib import X, display, protocol
+    proc = start(env, exe, "/w")
+    window = wait_window(env, proc)[0]
+    time.sleep(2)
+    d = display.Display(env["DISPLAY"])
+    w = d.create_resource_object("window", int(window))
+    protocols, delete = d.intern_atom("WM_PROTOCOLS"), d.intern_atom("WM_DELETE_WINDOW")
+    event = protocol.event.ClientMessage(window=w, client_type=protocols,
+                                         data=(32, [delete, X.CurrentTime, 0, 0, 0]))
+    w.send_event(event, event_mask=X.NoEventMask)
+    d.flush()
+    d.close()
+    expect_exit(proc, 0, 3, "closing the window (WM_DELETE_WINDOW)")
+
+
+def message_box_then_exit_1(env, exe, what):
+    """The exe's message box is a second window titled "intro" (or the only one when it fails
+    before its own window); Return presses its OK button."""
+    proc = start(env, exe, "/w")
     t0 = time.time()
     code = None
-    while time.time() - t0 < 60 and code is None:
-        # The message box is a second window titled "intro"; Return presses its OK button.
-        found = windows(env33)
-        if len(found) >= 2:
+    boxes_seen = False
+    while time.time() - t0 < 90 and code is None:
+        found = windows(env)
+        if found:
             time.sleep(0.5)
-            for w_id in windows(env33):
-                subprocess.run(["xdotool", "windowfocus", "--sync", w_id], env=env33, stderr=subprocess.DEVNULL)
-                subprocess.run(["xdotool", "key", "Return"], env=env33, stderr=subprocess.DEVNULL)
+            for w_id in windows(env):
+                subprocess.run(["xdotool", "windowfocus", "--sync", w_id], env=env, stderr=subprocess.DEVNULL)
+                subprocess.run(["xdotool", "key", "Return"], env=env, stderr=subprocess.DEVNULL)
+                boxes_seen = True
         code = wait_exit(proc, 0.5)
     if code is None:
         proc.kill()
-        sys.exit("FAIL: with GL 3.3 the exe did not exit after its message box")
-    print(f"GL 3.3: exit code {code}")
-    if code != 1:
-        sys.exit("FAIL: without GL 4.6 the exit code must be 1")
+        sys.exit(f"FAIL: {what}: the exe did not exit after its message box")
+    print(f"{what}: exit code {code}")
+    if code != 1 or not boxes_seen:
+        sys.exit(f"FAIL: {what}: want a message box and exit code 1")
+
+
+def log_of(exe):
+    return os.path.splitext(exe)[0] + ".log"
+
+
+def shader_rejected(env, exe, log_exe):
+    env450 = dict(env, MESA_GLSL_VERSION_OVERRIDE="450")
+    message_box_then_exit_1(env450, exe, "GLSL 4.50 only (#version 460 rejected)")
+    log = log_of(log_exe)
+    if os.path.exists(log):
+        os.remove(log)
+    message_box_then_exit_1(env450, log_exe, "GLSL 4.50 only, the test exe")
+    text = open(log, errors="replace").read() if os.path.exists(log) else ""
+    print(f"{os.path.basename(log)}: {text.strip().splitlines()[:3]}")
+    lines = text.strip().splitlines()
+    if len(lines) < 2 or not lines[0].endswith("failed:") or not lines[1].strip():
+        sys.exit(f"FAIL: {log} does not hold the driver's info log of the rejected program")
+
+
+def first_frame_on_time(env, log_exe):
+    log = log_of(log_exe)
+    if os.path.exists(log):
+        os.remove(log)
+    proc = start(env, log_exe, "/w")
+    window = wait_window(env, proc)[0]
+    t0 = time.time()
+    line = ""
+    while time.time() - t0 < 90 and not line:
+        time.sleep(1)
+        if os.path.exists(log):
+            line = next((l for l in open(log) if l.startswith("presented ms") and l.endswith("\n")), "")
+    subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
+    subprocess.run(["xdotool", "key", "Escape"], env=env, check=True)
+    expect_exit(proc, 0, 3, "Escape (timing run)")
+    if not line:
+        sys.exit(f"FAIL: {log} has no line of presentation times")
+    ms = [int(x) for x in line.split(":", 1)[1].split()]
+    interval = statistics.median([b - a for a, b in zip(ms, ms[1:])])
+    print(f"first frames presented at {ms} ms after the clock started: the first at "
+          f"{ms[0] / interval:.2f} median frame intervals ({interval} ms; bound {FIRST_FRAME_BOUND})")
+    if ms[0] > FIRST_FRAME_BOUND * interval:
+        sys.exit("FAIL: the t = 0 frame came late: first-draw costs were paid after the clock started")
+
+
+def main():
+    build, exe, log_exe, fallback = sys.argv[1], *(os.path.abspath(a) for a in sys.argv[2:5])
+    env = wine_env(build)
+    out = tempfile.mkdtemp(prefix="wine-e2e-", dir=build)
+    shows_the_scene_and_escape_quits(env, build, exe, out)
+    alt_f4_quits_and_vsync_was_asked(env, exe)
+    closing_the_window_quits(env, exe)
+    message_box_then_exit_1(dict(env, MESA_GL_VERSION_OVERRIDE="3.3", MESA_GLSL_VERSION_OVERRIDE="330"),
+                            exe, "GL 3.3")
+    shader_rejected(env, exe, log_exe)
+    first_frame_on_time(env, log_exe)
+    shows_the_scene_and_escape_quits(env, build, fallback, tempfile.mkdtemp(prefix="wine-fallback-", dir=build))
     print("ok")
 
 

@@ -6,7 +6,7 @@ INTRO_PACKAGES=(
     g++-mingw-w64-i686 libglm-dev                     # the Win32 exe (GLM header-only)
     libegl-dev libosmesa6-dev libgl-dev libgl1-mesa-dri libpng-dev  # headless runner (Mesa llvmpipe)
     libgtest-dev googletest glslang-tools             # unit tests, offline shader compiles
-    python3 python3-numpy python3-pil python3-pefile  # test scripts: images, PE parsing
+    python3 python3-numpy python3-pil python3-pefile python3-xlib  # test scripts: images, PE, X11 events
     xz-utils nasm ffmpeg zip                          # size ledger, packer stub, video, package
     xvfb xdotool x11-utils imagemagick                # Wine tests: display, keys, screenshots
     wine wine32 libgl1:i386 libgl1-mesa-dri:i386      # 32-bit Wine with Mesa

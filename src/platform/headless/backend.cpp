@@ -27,7 +27,7 @@ bool load_table(GlProcLoader loader, const char* backend, std::string& error)
     return true;
 }
 
-bool create_egl(std::string& error)
+bool create_egl(std::string& error, bool debug)
 {
     auto get_platform_display =
         (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
@@ -60,6 +60,8 @@ bool create_egl(std::string& error)
         6,
         EGL_CONTEXT_OPENGL_PROFILE_MASK,
         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+        EGL_CONTEXT_OPENGL_DEBUG,
+        debug ? EGL_TRUE : EGL_FALSE,
         EGL_NONE,
     };
     egl_context = eglCreateContext(egl_display, config, EGL_NO_CONTEXT, context_attributes);
@@ -109,12 +111,12 @@ bool create_osmesa(std::string& error)
 
 const char* backend_name(Backend backend) { return backend == Backend::egl ? "egl" : "osmesa"; }
 
-bool backend_create(Backend backend, std::string& error)
+bool backend_create(Backend backend, std::string& error, bool debug)
 {
     // llvmpipe reports 4.5; the intro asks for 4.6. Respect a value the caller set.
     setenv("MESA_GL_VERSION_OVERRIDE", "4.6", 0);
     setenv("MESA_GLSL_VERSION_OVERRIDE", "460", 0);
-    return backend == Backend::egl ? create_egl(error) : create_osmesa(error);
+    return backend == Backend::egl ? create_egl(error, debug) : create_osmesa(error);
 }
 
 void backend_destroy(Backend backend)

@@ -4,6 +4,7 @@
 #include "animation/story.h"
 #include "content/content.h"
 #include "gl/gl_util.h"
+#include "platform/headless/gl_debug.h"
 #include <algorithm>
 #include <chrono>
 #include <stdio.h>
@@ -41,7 +42,7 @@ bool time_stage(int stage, float, void* user)
 int command_render(int argc, char** argv)
 {
     Options options;
-    if (!parse_options(argc, argv, 2, "--backend --scene --size --time --out", options))
+    if (!parse_options(argc, argv, 2, "--backend --scene --size --time --out --gl-debug", options))
         return EXIT_USAGE;
     if (!options.positional.empty())
         return usage_error("unexpected argument " + options.positional[0]);
@@ -51,6 +52,10 @@ int command_render(int argc, char** argv)
     if (!ensure_output_dir(options.out, error)) return usage_error(error);
     if (int code = start_session(options, nullptr, nullptr)) return code;
     std::vector<unsigned char> rgb;
+    int problems = gl_debug_problems(); // the precalc's own are reported as they come, and count
+    if (problems)
+        fprintf(stderr,
+                "intro-headless: GL errors or performance warnings in the precalc (above)\n");
     for (float time : options.times) {
         render_rgb(time, options.width, options.height, rgb);
         char name[256];
@@ -61,8 +66,18 @@ int command_render(int argc, char** argv)
             return EXIT_FAILED;
         }
         printf("%s%s\n", options.out.c_str(), name);
+        if (options.gl_debug && gl_debug_problems() > problems) {
+            fprintf(stderr, "intro-headless: GL errors or performance warnings at t=%.3f (above)\n",
+                    time);
+            problems = gl_debug_problems();
+        }
     }
     end_session(options);
+    if (problems) {
+        fprintf(stderr, "intro-headless: %d GL errors or performance warnings (--gl-debug)\n",
+                problems);
+        return EXIT_FAILED;
+    }
     return EXIT_OK;
 }
 
@@ -90,8 +105,14 @@ int command_bench(int argc, char** argv)
     RenderTarget target = gl_render_target(GL_RGBA8, options.width, options.height, false);
     gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     Viewport all = {0, 0, options.width, options.height};
-    intro::frame(0, all); // warm-up: first-use costs (shader variants, allocations) excluded
+    // The first frame on its own: first-use costs (shader variants, the targets' allocation,
+    // the precalc's queued work) land here. The exe pays them in a warm-up frame before its
+    // clock starts; the timeline's frames below exclude them.
+    double first = now_seconds();
+    intro::frame(0, all);
     gl.Finish();
+    printf("first frame ms: %.2f (first-use costs; the exe draws it before its clock starts)\n",
+           (now_seconds() - first) * 1000);
     for (int i = 0; i < options.frames; ++i) {
         float t = options.frames > 1 ? intro::duration() * i / (options.frames - 1) : 0;
         double t0 = now_seconds();

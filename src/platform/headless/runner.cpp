@@ -1,6 +1,7 @@
 #include "platform/headless/runner.h"
 #include "core/log.h"
 #include "gl/gl_util.h"
+#include "platform/headless/gl_debug.h"
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -59,6 +60,10 @@ bool parse_options(int argc, char** argv, int first, const char* allowed, Option
         if (!allowed_option(allowed, option)) {
             usage_error("unknown option " + option);
             return false;
+        }
+        if (option == "--gl-debug") { // a flag: no value
+            options.gl_debug = true;
+            continue;
         }
         if (i + 1 >= argc) {
             usage_error(option + " needs a value");
@@ -144,11 +149,12 @@ int start_session(const Options& options, ProgressFn progress, void* user)
 {
     log_sink = log_to_stderr;
     std::string error;
-    if (!backend_create(options.backend, error)) {
+    if (!backend_create(options.backend, error, options.gl_debug)) {
         fprintf(stderr, "intro-headless: no GL context from the %s back end: %s\n",
                 backend_name(options.backend), error.c_str());
         return EXIT_NO_CONTEXT;
     }
+    if (options.gl_debug) gl_debug_install();
     if (!intro::init(*options.scene, progress, user)) {
         fprintf(stderr, "intro-headless: precalc failed (%s back end)\n",
                 backend_name(options.backend));

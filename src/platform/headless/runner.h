@@ -12,6 +12,7 @@ enum ExitCode { EXIT_OK = 0, EXIT_FAILED = 1, EXIT_USAGE = 2, EXIT_NO_CONTEXT = 
 struct Options {
     Backend backend = Backend::egl;
     const Scene* scene = SCENES[0]; // the intro
+    bool gl_debug = false;          // --gl-debug: GL errors and performance warnings fail the run
     int width = 0, height = 0;
     bool has_size = false;
     std::vector<float> times;

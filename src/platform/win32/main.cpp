@@ -4,6 +4,7 @@
 #include "config.h"
 #include "core/intro.h"
 #include "gl/gl_api.h"
+#include "core/log.h"
 #include "gl/gl_util.h"
 #include "scenes/scene.h"
 
@@ -17,13 +18,26 @@ typedef HGLRC(WINAPI* CreateContextAttribsFn)(HDC, HGLRC, const int*);
 static HMODULE opengl32;
 static HWND window;
 static HDC dc;
+static HGLRC context;
 static Viewport screen;
+
+// Every way out: the GL context released and deleted and the window's DC given back before
+// ExitProcess, since some drivers crash or hang when a process exits with a context current (a
+// "stopped working" dialog left on the compo screen). The window itself goes with the process:
+// DestroyWindow first added 2 s to every quit under Wine and nothing a driver needs.
+[[noreturn]] static void quit(UINT code)
+{
+    wglMakeCurrent(0, 0);
+    if (context) wglDeleteContext(context);
+    if (dc) ReleaseDC(window, dc);
+    ExitProcess(code);
+}
 
 [[noreturn]] static void fail(const char* text)
 {
     ShowCursor(TRUE);
     MessageBoxA(0, text, "intro", MB_OK | MB_ICONERROR);
-    ExitProcess(1);
+    quit(1);
 }
 
 // wglGetProcAddress knows only what is newer than GL 1.1 and returns 0, 1, 2, 3 or -1 when it
@@ -37,8 +51,13 @@ static void* load_gl(const char* name)
 
 static LRESULT CALLBACK window_proc(HWND w, UINT message, WPARAM wp, LPARAM lp)
 {
-    // Escape or closing the window quits at any moment, precalc included, with exit code 0.
-    if (message == WM_CLOSE || (message == WM_KEYDOWN && wp == VK_ESCAPE)) ExitProcess(0);
+    // Escape, Alt-F4 (DefWindowProc turns it into SC_CLOSE, then WM_CLOSE) or closing the
+    // window quits at any moment, precalc included, with exit code 0.
+    if (message == WM_CLOSE || (message == WM_KEYDOWN && wp == VK_ESCAPE)) quit(0);
+    // No screensaver and no monitor power-off while the intro plays.
+    if (message == WM_SYSCOMMAND &&
+        ((wp & 0xFFF0) == SC_SCREENSAVE || (wp & 0xFFF0) == SC_MONITORPOWER))
+        return 0;
     return DefWindowProcA(w, message, wp, lp);
 }
 
@@ -59,6 +78,7 @@ static bool draw_progress(int, float fraction, void*)
 static void create_window(bool windowed, bool visible)
 {
     WNDCLASSA wc = {};
+    wc.style = CS_OWNDC; // one DC for the window's life: what WGL expects of a GL window
     wc.lpfnWndProc = window_proc;
     wc.lpszClassName = "intro";
     RegisterClassA(&wc);
@@ -77,49 +97,41 @@ static void create_window(bool windowed, bool visible)
     dc = GetDC(window);
 }
 
+typedef BOOL(WINAPI* SwapIntervalFn)(int interval);
+
 static void create_context()
 {
+    // clang-format off
     static const PIXELFORMATDESCRIPTOR pfd = {
-        sizeof(PIXELFORMATDESCRIPTOR),
-        1,
-        PFD_DRAW_TO_WINDOW | PFD_SUPPORT_OPENGL | PFD_DOUBLEBUFFER,
-        PFD_TYPE_RGBA,
-        32,
-        0,
-        0,
-        0,
-        0,
-        0,
-        0,
-        8,
-        0,
-        0,
-        0,
-        0,
-        0,
-        0,
-        24,
-        8,
+        sizeof(PIXELFORMATDESCRIPTOR), 1, PFD_DRAW_TO_WINDOW | PFD_SUPPORT_OPENGL | PFD_DOUBLEBUFFER,
+        PFD_TYPE_RGBA, 32, 0, 0, 0, 0, 0, 0, 8, 0, 0, 0, 0, 0, 0, 24, 8,
     };
+    static const int attributes[] = {
+        WGL_CONTEXT_MAJOR_VERSION_ARB, 4, WGL_CONTEXT_MINOR_VERSION_ARB, 6,
+        WGL_CONTEXT_PROFILE_MASK_ARB, WGL_CONTEXT_CORE_PROFILE_BIT_ARB, 0,
+    };
+    // clang-format on
     SetPixelFormat(dc, ChoosePixelFormat(dc, &pfd), &pfd);
     // A legacy context first: wglGetProcAddress needs one current to find the 4.6 creator.
-    wglMakeCurrent(dc, wglCreateContext(dc));
+    HGLRC legacy = wglCreateContext(dc);
+    wglMakeCurrent(dc, legacy);
     opengl32 = GetModuleHandleA("opengl32.dll");
     CreateContextAttribsFn create = (CreateContextAttribsFn)load_gl("wglCreateContextAttribsARB");
-    static const int attributes[] = {
-        WGL_CONTEXT_MAJOR_VERSION_ARB,
-        4,
-        WGL_CONTEXT_MINOR_VERSION_ARB,
-        6,
-        WGL_CONTEXT_PROFILE_MASK_ARB,
-        WGL_CONTEXT_CORE_PROFILE_BIT_ARB,
-        0,
-    };
-    HGLRC context = create ? create(dc, 0, attributes) : 0;
+    context = create ? create(dc, 0, attributes) : 0;
     if (!context || !wglMakeCurrent(dc, context) || gl_load(load_gl, 0))
         fail("This intro needs an OpenGL 4.6 core profile driver.\n"
              "Please update the graphics driver.");
+    wglDeleteContext(legacy);
+    // Vsync: AMD's driver leaves it off unless the application asks, and the intro would tear
+    // and spin the GPU. (WGL_EXT_swap_control; without it the driver's default stays.)
+    SwapIntervalFn swap_interval = (SwapIntervalFn)load_gl("wglSwapIntervalEXT");
+    if (swap_interval) swap_interval(1);
 }
+
+// What the box says when intro::init fails: every program's link status is checked (the
+// driver's own words go to the log where there is one, INTRO_LOG).
+static const char SHADER_REJECTED[] = "The graphics driver rejected a shader.\n"
+                                      "Please update the graphics driver.";
 
 static double seconds_now()
 {
@@ -128,6 +140,39 @@ static double seconds_now()
     QueryPerformanceFrequency(&frequency);
     return double(counter.QuadPart) / double(frequency.QuadPart);
 }
+
+#if INTRO_LOG
+// The makers' log beside the exe (intro-test.exe -> intro-test.log): the driver's info log of a
+// rejected shader, when the first frames were presented.
+static HANDLE log_file;
+
+static void log_to_file(const char* text)
+{
+    DWORD length = 0, written;
+    while (text[length]) ++length;
+    WriteFile(log_file, text, length, &written, 0);
+}
+
+static void open_log()
+{
+    char path[MAX_PATH + 4];
+    DWORD n = GetModuleFileNameA(0, path, MAX_PATH);
+    while (n && path[n - 1] != '.') --n; // "...\\intro-test." then "log"
+    path[n] = 'l', path[n + 1] = 'o', path[n + 2] = 'g', path[n + 3] = 0;
+    log_file = CreateFileA(path, GENERIC_WRITE, FILE_SHARE_READ, 0, CREATE_ALWAYS,
+                           FILE_ATTRIBUTE_NORMAL, 0);
+    log_sink = log_to_file;
+}
+
+static void log_int(int value)
+{
+    char text[12], *p = text + 11;
+    *p = 0;
+    do *--p = char('0' + value % 10);
+    while (value /= 10);
+    log_text(p);
+}
+#endif
 
 #if INTRO_CAPTURE
 // `/capture T WxH FILE.bmp`: renders instant T offscreen and writes a 24-bit BMP.
@@ -170,7 +215,7 @@ static void capture(const char* args)
 
     create_window(true, false);
     create_context();
-    if (!intro::init(*SCENES[0], 0, 0)) fail("precalc failed");
+    if (!intro::init(*SCENES[0], 0, 0)) fail(SHADER_REJECTED);
     RenderTarget target = gl_render_target(GL_RGBA8, width, height, false);
     gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     Viewport all = {0, 0, width, height};
@@ -197,12 +242,28 @@ static void capture(const char* args)
     if (f == INVALID_HANDLE_VALUE || !WriteFile(f, image, 54 + pixels, &written, 0))
         fail("cannot write the capture file");
     CloseHandle(f);
-    ExitProcess(0);
+    quit(0);
 }
 #endif
 
+// The instant `t` into the back buffer, at the window's current size.
+static void draw_frame(float t)
+{
+    RECT client;
+    GetClientRect(window, &client);
+    screen.width = client.right;
+    screen.height = client.bottom;
+    intro::frame(t, screen);
+}
+
 extern "C" void __stdcall entry()
 {
+    // First of all: a process that is not DPI-aware is told a scaled-down desktop (1536x864 for
+    // 1920x1080 at 125 %) and its frame is stretched, blurred, by the compositor.
+    SetProcessDPIAware();
+#if INTRO_LOG
+    open_log();
+#endif
     // Skip the program's own name (quoted or not), then look at the switches.
     const char* args = GetCommandLineA();
     if (*args == '"') {
@@ -226,20 +287,32 @@ extern "C" void __stdcall entry()
     create_window(windowed, true);
     ShowCursor(FALSE);
     create_context();
-    if (!intro::init(*SCENES[0], draw_progress, 0)) fail("precalc failed");
+    if (!intro::init(*SCENES[0], draw_progress, 0)) fail(SHADER_REJECTED);
+    // Warm-up: the whole frame at t = 0 once into the back buffer, at the size the loop will
+    // draw, not presented, and wait for it. The precalc's compute work still queued, the frame
+    // targets' allocation and the shader variants drivers compile at a program's first draw
+    // are paid here, not by the opening's first second on screen.
+    draw_frame(0);
+    gl.Finish();
 
     double start = seconds_now();
     float end = intro::duration();
+#if INTRO_LOG
+    int presented = 0;
+#endif
     for (;;) {
         pump_messages();
         float t = float(seconds_now() - start);
         if (t >= end) break; // plays once, no loop
-        RECT client;
-        GetClientRect(window, &client);
-        screen.width = client.right;
-        screen.height = client.bottom;
-        intro::frame(t, screen);
+        draw_frame(t);
         SwapBuffers(dc);
+#if INTRO_LOG // the first frames: how long after the clock's start each was presented
+        if (presented < 10) {
+            log_text(presented++ ? " " : "presented ms after the clock started:");
+            log_int(int((seconds_now() - start) * 1000));
+            if (presented == 10) log_text("\n");
+        }
+#endif
     }
-    ExitProcess(0);
+    quit(0);
 }
