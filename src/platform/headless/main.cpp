@@ -13,7 +13,8 @@ struct Command {
 
 const Command commands[] = {
     {"render", command_render,
-     "render [--backend egl|osmesa] [--scene NAME] --size WxH --time T [--time T ...] --out DIR"},
+     "render [--backend egl|osmesa] [--scene NAME] --size WxH --time T [--time T ...] --out DIR "
+     "[--gl-debug]"},
     {"bench", command_bench, "bench [--backend egl|osmesa] [--scene NAME] --size WxH [--frames N]"},
     {"info", command_info, "info [--backend egl|osmesa] [--scene NAME]"},
     {"dump", command_dump,
