@@ -9,31 +9,32 @@
 //   intro-headless, tests INTRO_LOG INTRO_HOST_GL INTRO_EXTRA_SCENES INTRO_STATS
 // Whether the embedded shaders are minified is not a C switch: the variant picks which header
 // tools/glslmin generates (CMakeLists.txt, `SHADERS minified|readable`).
-// Costs: the packer's compressed stream (code + data, `pack --fast`) of the compo exe with the
-// switch flipped on, against 16,556 bytes without (measured 2026-12-14).
+// Costs: the packer's compressed stream (code + data + import names) of the compo exe with the
+// switch flipped on, against 16,942 bytes without (measured 2026-12-15).
 
-// `/capture T WxH FILE.bmp` in the exe (src/platform/win32): +384 bytes.
+// `/capture T WxH FILE.bmp` in the exe (src/platform/win32): +379 bytes.
 #ifndef INTRO_CAPTURE
 #define INTRO_CAPTURE 0
 #endif
 // A log the makers read: the driver's info log of a rejected shader and the first frame's timing
 // go to the log sink (the runner's stderr; intro-test.exe writes intro-test.log beside itself).
-// The compo exe checks every program too, but only says so in its message box.
+// The compo exe checks every program too, but only says so in its message box. +280 bytes.
 #ifndef INTRO_LOG
 #define INTRO_LOG 0
 #endif
 // The GL entry points only the runner and the tests call (read-backs, timing, renderer name,
-// debug output) join the GL table: +?? bytes.
+// debug output) join the GL table: +26 bytes.
 #ifndef INTRO_HOST_GL
 #define INTRO_HOST_GL 0
 #endif
 // The test scenes of src/scenes/ beyond the intro (materials, robot): their rows in the scene
 // table (src/scenes/scene_table.cpp) and their translation units (src/scenes/extra/): +1,516
-// bytes.
+// bytes (measured 2026-12-14 against 16,556).
 #ifndef INTRO_EXTRA_SCENES
 #define INTRO_EXTRA_SCENES 0
 #endif
-// intro::stats() bookkeeping (counts for `intro-headless info` and the tests): +64 bytes.
+// intro::stats() bookkeeping (counts for `intro-headless info` and the tests): +64 bytes
+// (measured 2026-12-14 against 16,556).
 #ifndef INTRO_STATS
 #define INTRO_STATS 0
 #endif
