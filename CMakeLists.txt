@@ -33,18 +33,38 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS
 file(GLOB GLSLMIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/glslmin_lib/*.py)
 
 # Generates ${dir}/shaders.h from shaders/: readable (comments and blank space stripped) or
-# minified. Generated headers live in the build tree only.
+# minified, and beside it glslmin's sidecar ${dir}/shaders.json (per shader: bytes with includes
+# resolved, embedded bytes and text, C identifier), which the size ledger reads. A copy of the
+# sidecar goes to the optional third argument or, for a Win32 exe (dir gen-<target>), to
+# ${INTRO_OUTPUT_DIR}/<target>.shaders.json, beside the exe, so that no tool needs to know
+# CMake's internal folders. Generated files live in the build tree only.
 function(intro_shader_header dir minified)
     set(header ${dir}/shaders.h)
+    set(sizes ${dir}/shaders.json)
     set(tool ${CMAKE_SOURCE_DIR}/tools/glslmin)
     if(minified)
         set(mode)
     else()
         set(mode --readable)
     endif()
-    add_custom_command(OUTPUT ${header}
+    set(copy)
+    if(ARGC GREATER 2)
+        set(copy ${ARGV2})
+    elseif(INTRO_OUTPUT_DIR AND CMAKE_SYSTEM_NAME STREQUAL "Windows")
+        get_filename_component(leaf ${dir} NAME)
+        if(leaf MATCHES "^gen-(.+)$")
+            set(copy ${INTRO_OUTPUT_DIR}/${CMAKE_MATCH_1}.shaders.json)
+        endif()
+    endif()
+    set(copy_command)
+    if(copy)
+        set(copy_command COMMAND ${CMAKE_COMMAND} -E copy ${sizes} ${copy})
+    endif()
+    add_custom_command(OUTPUT ${header} ${sizes} ${copy}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
-        COMMAND ${PYTHON3} ${tool} --format header ${mode} -o ${header} ${SHADER_FILES}
+        COMMAND ${PYTHON3} ${tool} --format header ${mode} -o ${header} --sizes ${sizes}
+                ${SHADER_FILES}
+        ${copy_command}
         DEPENDS ${SHADER_FILES} ${tool} ${GLSLMIN_SOURCES}
         COMMENT "Embedding shaders (${dir})")
 endfunction()

@@ -102,6 +102,48 @@ class CliTest(unittest.TestCase):
         self.assertIsNotNone(m)
         self.assertIn('location=0)in vec2 %s;' % m.group(1), text)
 
+    def test_sizes_sidecar(self):
+        import json
+        from glslmin_lib.preprocess import resolve_includes
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, 'shaders.h')
+            sizes = os.path.join(d, 'shaders.json')
+            files = [support.corpus_file(n) for n in
+                     ('include_basic.frag', 'common.glsl', 'compute_blur.comp')]
+            p = support.run_tool('--format', 'header', '-o', out, '--sizes', sizes, *files)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(out) as f:
+                header = f.read()
+            with open(sizes, encoding='utf-8') as f:
+                doc = json.load(f)
+        self.assertEqual(doc['format'], 'header')
+        self.assertTrue(doc['minified'])
+        shaders = doc['shaders']
+        self.assertEqual([s['name'] for s in shaders], ['include_basic.frag', 'compute_blur.comp'])
+        for s in shaders:
+            # the identifier is the one in the header, and its string is the embedded text
+            m = re.search(r'static const char %s\[\] =\n((?:    ".*"\;?\n)+)' % s['identifier'],
+                          header)
+            self.assertIsNotNone(m, s['identifier'])
+            text = c_unescape(''.join(re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(1))))
+            self.assertEqual(text, s['embedded'])
+            self.assertEqual(s['embedded_bytes'], len(text.encode()))
+            raw = len(resolve_includes(s['file'])[0].encode())
+            self.assertEqual(s['raw_bytes'], raw)
+        # the include was resolved into the raw figure
+        self.assertGreater(shaders[0]['raw_bytes'], os.path.getsize(files[0]))
+
+    def test_sizes_sidecar_text_format(self):
+        import json
+        with tempfile.TemporaryDirectory() as d:
+            sizes = os.path.join(d, 's.json')
+            p = support.run_tool('--sizes', sizes, support.corpus_file('shadowing.frag'))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(sizes) as f:
+                doc = json.load(f)
+        self.assertEqual(doc['shaders'][0]['embedded'], p.stdout)
+        self.assertIsNone(doc['shaders'][0]['identifier'])
+
     def test_header_escaping(self):
         from glslmin_lib.header import c_string_lines, make_header
         pieces = c_string_lines('a"b\\c??=d\n' + 'x' * 250)

@@ -6,7 +6,7 @@ import support
 from glslmin_lib import GlslError
 from glslmin_lib.cli import minify
 from glslmin_lib.parser import parse
-from glslmin_lib.preprocess import preprocess
+from glslmin_lib.preprocess import preprocess, resolve_includes
 from glslmin_lib.printer import print_tu
 
 
@@ -88,6 +88,53 @@ class PreprocessTest(unittest.TestCase):
         ok, log, _ = support.compile_glsl(out, 'frag')
         self.assertTrue(ok, log)
         self.assertNotIn('#define', out)
+
+
+
+def write_tree(d, files):
+    for name, text in files.items():
+        p = os.path.join(d, name)
+        os.makedirs(os.path.dirname(p), exist_ok=True)
+        with open(p, 'w') as f:
+            f.write(text)
+
+
+class ResolveIncludesTest(unittest.TestCase):
+    """The text resolver the host scripts use: same files, same order, lines mapped back."""
+
+    def test_text_and_origins(self):
+        files = {'s/a.frag': '#version 460\n#include "lib/b.glsl"\n// #include "x.glsl"\n'
+                             '/* #include "y.glsl"\n*/ #include "lib/c.glsl"\nint a;\n',
+                 's/lib/b.glsl': '#include "c.glsl"\nint b;',
+                 's/lib/c.glsl': 'int c;\n'}
+        with tempfile.TemporaryDirectory() as d:
+            write_tree(d, files)
+            text, origins = resolve_includes(os.path.join(d, 's/a.frag'))
+            rel = [(os.path.relpath(f, d), n) for f, n in origins]
+        # c.glsl once (through b.glsl), includes in comments not followed, the comment's
+        # closing tail kept on its own line
+        self.assertEqual(text, '#version 460\nint c;\nint b;\n// #include "x.glsl"\n'
+                               '/* #include "y.glsl"\n*/ \nint a;\n')
+        self.assertEqual(rel, [('s/a.frag', 1), ('s/lib/c.glsl', 1), ('s/lib/b.glsl', 2),
+                               ('s/a.frag', 3), ('s/a.frag', 4), ('s/a.frag', 5),
+                               ('s/a.frag', 6)])
+
+    def test_same_closure_as_the_preprocessor(self):
+        # what the minifier embeds and what the text resolver gives parse to the same program
+        path = support.corpus_file('include_twice.frag')
+        text, _ = resolve_includes(path)
+        with tempfile.TemporaryDirectory() as d:
+            p = os.path.join(d, 'x.frag')
+            with open(p, 'w') as f:
+                f.write(text)
+            self.assertEqual(print_tu(parse(preprocess(p))), print_tu(parse(preprocess(path))))
+
+    def test_missing_include_is_located(self):
+        with tempfile.TemporaryDirectory() as d:
+            write_tree(d, {'a.frag': 'int a;\n #include "nope.glsl"\n'})
+            with self.assertRaises(GlslError) as cm:
+                resolve_includes(os.path.join(d, 'a.frag'))
+        self.assertEqual((cm.exception.line, cm.exception.col), (2, 2))
 
 
 if __name__ == '__main__':

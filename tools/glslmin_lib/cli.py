@@ -1,15 +1,16 @@
 """Command line: tools/glslmin [--keep NAME,...] [--format text|header]
 [--readable] [-o OUT] FILE..."""
 import argparse
+import json
 import os
 import sys
 import tempfile
 
 from . import GlslError
 from .analyse import Analysis
-from .header import make_header
+from .header import c_identifier, make_header
 from .parser import parse
-from .preprocess import directive_text, preprocess
+from .preprocess import directive_text, preprocess, resolve_includes
 from .printer import join, print_tu
 from .rename import rename
 from .rewrite import rewrite
@@ -62,6 +63,26 @@ def write_atomic(path, text):
         raise
 
 
+def sizes_json(entries, fmt, readable_only):
+    """The --sizes sidecar: per shader file the bytes of its source with includes resolved
+    (`raw_bytes`), of the text embedded (`embedded_bytes`, UTF-8, no terminating NUL), the text
+    itself (`embedded`, for tools that compress it) and, in header mode, the C identifier it got.
+    Tools read this instead of scraping the header or re-deriving the identifier rule."""
+    shaders = []
+    for path, text in entries:
+        shaders.append({
+            'file': path,
+            'name': os.path.basename(path),
+            'identifier': c_identifier(path) if fmt == 'header' else None,
+            'raw_bytes': len(resolve_includes(path)[0].encode('utf-8')),
+            'embedded_bytes': len(text.encode('utf-8')),
+            'embedded': text,
+        })
+    doc = {'generator': 'tools/glslmin', 'format': fmt, 'minified': not readable_only,
+           'shaders': shaders}
+    return json.dumps(doc, indent=1, ensure_ascii=False) + '\n'
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
         self.print_usage(sys.stderr)
@@ -77,6 +98,8 @@ def main(argv=None):
     ap.add_argument('--readable', action='store_true',
                     help='only resolve includes and strip comments/blank space')
     ap.add_argument('-o', dest='out', metavar='OUT')
+    ap.add_argument('--sizes', metavar='FILE.json',
+                    help='also write per-shader sizes, identifiers and texts as JSON')
     ap.add_argument('files', nargs='+', metavar='FILE')
     args = ap.parse_args(argv)
     keep = set()
@@ -94,25 +117,31 @@ def main(argv=None):
     try:
         if args.format == 'text':
             text = minify(args.files[0], keep, args.readable)
+            entries = [(args.files[0], text)]
         else:
             stages = [f for f in args.files if f.endswith(STAGES)]
             if args.readable:
                 texts = [minify(f, keep, True) for f in stages]
             else:
                 texts = minify_units(stages, keep)
-            text = make_header(list(zip(stages, texts)), args.files)
+            entries = list(zip(stages, texts))
+            text = make_header(entries, args.files)
+        sizes = sizes_json(entries, args.format, args.readable) if args.sizes else None
     except GlslError as e:
         sys.stderr.write('%s\n' % e)
         return 1
     except RecursionError:
         sys.stderr.write('%s:1:1: nesting too deep\n' % args.files[0])
         return 1
-    if args.out:
+    outputs = [(args.out, text)] if args.out else []
+    if sizes is not None:
+        outputs.append((args.sizes, sizes))
+    for path, data in outputs:
         try:
-            write_atomic(args.out, text)
+            write_atomic(path, data)
         except OSError as e:
-            sys.stderr.write('glslmin: cannot write %s: %s\n' % (args.out, e.strerror))
+            sys.stderr.write('glslmin: cannot write %s: %s\n' % (path, e.strerror))
             return 1
-    else:
+    if not args.out:
         sys.stdout.write(text)
     return 0

@@ -447,6 +447,52 @@ class _CondEval:
         raise error_at(tok, 'bad #if expression')
 
 
+def resolve_includes(path):
+    """The one include resolver for text: (text, origins). `text` is the source of `path` with
+    every `#include "x"` line replaced by the resolved text of x, by the same rules as the
+    preprocessor (path relative to the including file, each file once per shader, nested, the
+    directive found by the lexer, so an #include inside a comment is no include; every #include
+    is followed, whatever conditional it stands in, as in --readable). origins[k] is the
+    (file, line) that line k+1 of `text` comes from, so that a compiler's message about the
+    resolved text can name the file and line the user edits."""
+    seen = set()
+    lines = []
+    origins = []
+
+    def visit(p, at):
+        key = os.path.realpath(p)
+        if key in seen:
+            return
+        seen.add(key)
+        text = _read(p, at)
+        includes = {}      # physical line of the '#' -> (column, last physical line, target, tok)
+        for line in _lines(lex(text, p)):
+            if len(line) > 1 and line[0].text == '#' and line[1].text == 'include':
+                includes[line[0].line] = (line[0].col, line[-1].line,
+                                          _include_path(line, p), line[0])
+        phys = text.split('\n')
+        if phys and phys[-1] == '':
+            phys.pop()
+        k = 1
+        while k <= len(phys):
+            inc = includes.get(k)
+            if inc is None:
+                lines.append(phys[k - 1])
+                origins.append((p, k))
+                k += 1
+                continue
+            col, last, target, tok = inc
+            before = phys[k - 1][:col - 1]
+            if before.strip():         # the tail of a block comment ending on this line
+                lines.append(before)
+                origins.append((p, k))
+            visit(target, tok)
+            k = last + 1
+
+    visit(path, None)
+    return ''.join(l + '\n' for l in lines), origins
+
+
 def preprocess(path, expand=True):
     """expand=True: list of tokens ('dir' tokens for kept directives, ends
     with 'eof').  expand=False: list of logical lines (token lists)."""

@@ -1,33 +1,31 @@
-"""The project's shader files as the build sees them: stage files, and our `#include "x.glsl"`
-convention resolved (each file once per shader, nested, relative to the including file).
-Host-side helper for the size ledger and the shader tests; the build itself embeds through
-tools/glslmin, whose preprocess stage follows the same rule."""
+"""The project's shader files as the build sees them, for the host-side scripts (the shader
+compile test): stage files, and `#include "x.glsl"` resolved by glslmin's own resolver
+(tools/glslmin_lib/preprocess.py, resolve_includes), the one the build embeds through, so the
+scripts and the exe can never disagree about what a shader contains."""
 import os
-import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+from glslmin_lib import GlslError  # noqa: E402,F401  (re-exported for the scripts)
+from glslmin_lib.preprocess import resolve_includes as _resolve  # noqa: E402
 
 STAGES = (".vert", ".frag", ".comp", ".geom", ".tesc", ".tese")
-_INCLUDE = re.compile(r'\s*#\s*include\s+"([^"]+)"')
 
 
 def stage_files(folder):
     return sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(STAGES))
 
 
-def resolve_includes(path, seen=None, keep_lines=False):
-    """The shader's text with includes pasted in. keep_lines leaves an empty line where each
-    include stood, so that compiler messages point near the including file's lines."""
-    seen = set() if seen is None else seen
-    out = []
-    with open(path) as f:
-        for line in f:
-            m = _INCLUDE.match(line)
-            if not m:
-                out.append(line)
-                continue
-            target = os.path.join(os.path.dirname(path), m.group(1))
-            if target not in seen:
-                seen.add(target)
-                out.append(resolve_includes(target, seen, keep_lines))
-            if keep_lines:
-                out.append("\n")
-    return "".join(out)
+def resolve_includes(path):
+    """(text, origins): the shader's text with includes pasted in, and for each line of it the
+    (file, line) it comes from, so that a compiler message can point at the line the user edits.
+    Raises GlslError (FILE:LINE:COL: message) for an unreadable or malformed include."""
+    return _resolve(path)
+
+
+def source_line(origins, line):
+    """'file:line' of line `line` (1-based) of a resolved text, or None past its end."""
+    if 1 <= line <= len(origins):
+        f, n = origins[line - 1]
+        return f"{f}:{n}"
+    return None

@@ -4,10 +4,12 @@ build/size.txt, compared with the committed tests/size-ledger.txt (the delta is 
 change). `size_ledger.py BUILD --update` rewrites the committed ledger: commit it with the
 change that moved the bytes.
 
-Shader figures: raw = source with includes resolved; embedded = the text the ship exe carries
-(minified); compressed = xz -9e raw LZMA1 of the embedded text; packed = the packer's own model
+Shader figures come from glslmin's sidecar of the ship exe, build/intro-unpacked.shaders.json
+(written by CMake's intro_shader_header()): raw = source with includes resolved; embedded = the
+text the ship exe carries (minified); compressed = xz -9e raw LZMA1 of the embedded text; packed = the packer's own model
 on the same text (`pack --model-only`, data bytes without its few bytes of model config).
 Exe figures: sections of the unpacked exe, and the packer report's parts of build/intro.exe."""
+import json
 import lzma
 import os
 import re
@@ -16,9 +18,6 @@ import sys
 import tempfile
 
 import pefile
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from shader_sources import resolve_includes, stage_files  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LEDGER = os.path.join(ROOT, "tests", "size-ledger.txt")
@@ -29,15 +28,13 @@ def lzma_raw(data):
                              filters=[{"id": lzma.FILTER_LZMA1, "preset": 9 | lzma.PRESET_EXTREME}]))
 
 
-def header_strings(path):
-    """name -> bytes of each `static const char name[] = "..." "...";` in a generated header."""
-    text = open(path).read()
-    found = {}
-    for m in re.finditer(r'static const char (\w+)\[\]\s*=\s*((?:"(?:[^"\\]|\\.)*"\s*)+);', text):
-        pieces = re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(2))
-        raw = "".join(pieces).replace("\\?", "?")  # \? guards trigraphs in C; Python has no such escape
-        found[m.group(1)] = raw.encode().decode("unicode_escape").encode("latin-1")
-    return found
+def ship_shaders(build):
+    """The shader entries of glslmin's sidecar for the ship exe ([] before the first build)."""
+    path = os.path.join(build, "intro-unpacked.shaders.json")
+    if not os.path.exists(path):
+        return []
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)["shaders"]
 
 
 def packed_size(pack, data):
@@ -81,27 +78,24 @@ def measure(build):
                     value = re.findall(r"\s(\d+(?:\.\d+)?)", line[len(prefix):])[0]  # first figure
                     entries.append((key, round(float(value))))
     pack = os.path.join(build, "pack")
-    header = os.path.join(build, "win32", "gen-intro-unpacked", "shaders.h")
-    shaders = header_strings(header) if os.path.exists(header) else {}
     map_file = os.path.join(build, "intro-unpacked.map")
     kept = open(map_file).read() if os.path.exists(map_file) else ""
     total_raw = total_embedded = 0
     all_text = b""
-    for full in stage_files(os.path.join(ROOT, "shaders")):
-        path = os.path.basename(full)
-        name = "shader_" + re.sub(r"[.\-]", "_", path)
+    for shader in sorted(ship_shaders(build), key=lambda s: s["name"]):
+        path, name = shader["name"], shader["identifier"]
         # -fdata-sections gives each string its own .rdata$ section; the map lists those the
         # linker kept. Shaders of the extra scenes (EXTRA_SCENES) are not in the ship exe.
-        if kept and not re.search(r"\.rdata\$_ZL\d+" + name + r"\b", kept):
+        if kept and not re.search(r"\.rdata\$_ZL\d+" + re.escape(name) + r"\b", kept):
             entries.append((f"shader.{path}.not_in_ship_exe", 1))
             continue
-        raw = len(resolve_includes(full).encode())
-        embedded = shaders.get(name, b"")
+        raw = shader["raw_bytes"]
+        embedded = shader["embedded"].encode("utf-8")
         total_raw += raw
-        total_embedded += len(embedded)
+        total_embedded += shader["embedded_bytes"]
         all_text += embedded
         entries.append((f"shader.{path}.raw", raw))
-        entries.append((f"shader.{path}.embedded", len(embedded)))
+        entries.append((f"shader.{path}.embedded", shader["embedded_bytes"]))
         entries.append((f"shader.{path}.compressed", lzma_raw(embedded) if embedded else 0))
         packed = packed_size(pack, embedded) if embedded else 0
         if packed is not None:
