@@ -17,6 +17,8 @@ STAGES = ('vert', 'frag', 'comp', 'geom', 'tesc', 'tese')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 
 GLSLANG = os.environ.get('GLSLANG_VALIDATOR') or shutil.which('glslangValidator')
+SPIRV_OPT = shutil.which('spirv-opt')      # glslang-tools depends on spirv-tools
+SPIRV_DIS = shutil.which('spirv-dis')
 
 
 def corpus_file(name):
@@ -45,6 +47,57 @@ def compile_glsl(text, stage, spirv=False):
             cmd += ['-G', '--aml', '--amb', '-H', '-o', os.path.join(d, 'out.spv')]
         p = subprocess.run(cmd + [path], capture_output=True, text=True)
         return p.returncode == 0, p.stdout + p.stderr, p.stdout
+
+
+def optimized_spirv(text, stage):
+    """(ok, log, disassembly) of the shader compiled to SPIR-V and run through `spirv-opt -O`:
+    functions inlined, locals promoted to SSA, constants folded, dead code removed. Two shaders
+    that compute the same thing (one with a local inlined, a constant folded or a dead function
+    removed) give the same optimized module up to ids and names; a rewrite that changed what is
+    computed would change it."""
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, 'shader.' + stage)
+        with open(path, 'w') as f:
+            f.write(text)
+        spv = os.path.join(d, 'out.spv')
+        p = subprocess.run([GLSLANG, '-S', stage, '-G', '--aml', '--amb', '-o', spv, path],
+                           capture_output=True, text=True)
+        if p.returncode:
+            return False, p.stdout + p.stderr, ''
+        opt = os.path.join(d, 'opt.spv')
+        p = subprocess.run([SPIRV_OPT, '-O', spv, '-o', opt], capture_output=True, text=True)
+        if p.returncode:
+            return False, p.stdout + p.stderr, ''
+        p = subprocess.run([SPIRV_DIS, '--raw-id', opt], capture_output=True, text=True)
+        return p.returncode == 0, p.stderr, p.stdout
+
+
+def spirv_dis_profile(disassembly):
+    """Multiset of the instructions of a spirv-dis listing, ids replaced by their defining
+    opcode (so that names and numbering do not matter) and debug instructions dropped."""
+    defs = {}
+    lines = []
+    for line in disassembly.splitlines():
+        line = line.strip()
+        if not line or line.startswith(';'):
+            continue
+        m = re.match(r'(%\d+) = (Op\w+)(.*)', line)
+        if m:
+            res, op, rest = m.groups()
+            defs[res] = op
+        else:
+            m = re.match(r'(Op\w+)(.*)', line)
+            op, rest = m.groups()
+        if op in ('OpName', 'OpMemberName', 'OpSource', 'OpSourceExtension', 'OpString',
+                  'OpLine', 'OpNoLine', 'OpModuleProcessed', 'OpSourceContinued'):
+            continue
+        lines.append((op, rest))
+    c = collections.Counter()
+    for op, rest in lines:
+        # an operand id stands for what defines it (its opcode), literals stay as they are
+        rest = re.sub(r'%\d+', lambda m: defs.get(m.group(0), '%'), rest)
+        c[op + rest] += 1
+    return c
 
 
 _DEBUG_OPS = {'Name', 'MemberName', 'Source', 'Line', 'String', 'ModuleProcessed',

@@ -55,6 +55,10 @@ def layout_names(quals):
     return names
 
 
+class _Collector:
+    """Stands for a declaration's symbols while its type is analysed (see declaration)."""
+
+
 class Analysis:
     def __init__(self, tu, keep=()):
         self.tu = tu
@@ -71,6 +75,10 @@ class Analysis:
         self.has_main = False
         self.scopes = [self.globals]
         self.cur_func = None
+        self.owner = None         # the removable declaration being analysed (None: a root)
+        self.roots = set()        # symbols used outside every removable declaration
+        self.deps = {}            # removable declaration's Symbol -> Symbols it uses
+        self._live = None
         self.run()
 
     # -- scopes ------------------------------------------------------------------
@@ -97,9 +105,29 @@ class Analysis:
             return None
         sym.refs.append(node)
         sym.uses += 1
+        if self.owner is None:
+            self.roots.add(sym)
+        else:
+            self.deps.setdefault(self.owner, set()).add(sym)
         if self.cur_func is not None and sym.func is None:
             self.func_globals[self.cur_func].add(sym)
         return sym
+
+    def live(self):
+        """Symbols that a root reaches: a use outside every removable declaration is a root,
+        a use inside one (a removable local's or global's initializer or type, a removable
+        function's body) only keeps something alive if that declaration is alive itself. So a
+        chain of unused declarations is dead at once, not one link per pass."""
+        if self._live is None:
+            seen = set(self.roots)
+            work = list(seen)
+            while work:
+                for d in self.deps.get(work.pop(), ()):
+                    if d not in seen:
+                        seen.add(d)
+                        work.append(d)
+            self._live = seen
+        return self._live
 
     # -- walk ---------------------------------------------------------------------
     def run(self):
@@ -191,21 +219,17 @@ class Analysis:
             if x is not None:
                 self.expr(x)
 
-    def declaration(self, d, is_global=False):
+    def declaration(self, d, is_global=False, in_list=True):
+        """in_list: the declaration stands in a statement list, where remove_dead can delete
+        it (a for-init or a bare if-branch declaration it cannot)."""
         quals = [q for q in d.type.quals if isinstance(q, str)]
         interface = is_global and bool(INTERFACE & set(quals))
-        self.type_spec(d.type, interface)
+        saved = self.owner
+        syms = []
         for dc in d.decls:
-            for x in dc.dims:
-                if x is not None:
-                    self.expr(x)
-            pure = True
-            if dc.init is not None:
-                self.expr(dc.init)
-                pure = not self.has_side_effects(dc.init)
+            pure = dc.init is None or not self.has_side_effects(dc.init)
             s = Symbol(dc.name, 'var', func=self.cur_func, decl=d, quals=quals)
             s.pure_init = pure
-            self.declare(s, dc)
             if is_global:
                 lay = layout_names(d.type.quals)
                 storage = STORAGE & set(quals)
@@ -218,9 +242,35 @@ class Analysis:
                 if dc.name in self.keep or is_reserved(dc.name):
                     s.removable = False
             else:
-                s.removable = pure
+                s.removable = pure and in_list
+            syms.append(s)
+        # a declaration that can go takes its type's and initializers' uses with it
+        can_go = [s.removable and (self.has_main or s.func is not None) for s in syms]
+        collector = _Collector()
+        self.owner = collector if syms and all(can_go) else saved
+        self.type_spec(d.type, interface)
+        for dc, s, go in zip(d.decls, syms, can_go):
+            self.owner = s if go else saved
+            for x in dc.dims:
+                if x is not None:
+                    self.expr(x)
+            if dc.init is not None:
+                self.expr(dc.init)
+            self.declare(s, dc)
+            if go:
+                self.deps.setdefault(s, set()).update(self.deps.get(collector, ()))
+        self.deps.pop(collector, None)
+        self.owner = saved
 
     def function(self, f):
+        fsym = self.globals[f.name]
+        saved = self.owner
+        if self.has_main and fsym.removable:
+            self.owner = fsym
+        self.function_body(f)
+        self.owner = saved
+
+    def function_body(self, f):
         self.type_spec(f.ret)
         self.cur_func = f
         self.func_globals[f] = set()
@@ -236,7 +286,7 @@ class Analysis:
                 self.declare(s, p)
         if f.body is not None:
             for st in f.body.stmts:
-                self.stmt(st)
+                self.stmt(st, True)
         self.scopes.pop()
         self.cur_func = None
 
@@ -245,14 +295,14 @@ class Analysis:
         self.stmt(st)
         self.scopes.pop()
 
-    def stmt(self, st):
+    def stmt(self, st, in_list=False):
         if isinstance(st, Compound):
             self.scopes.append({})
             for x in st.stmts:
-                self.stmt(x)
+                self.stmt(x, True)
             self.scopes.pop()
         elif isinstance(st, DeclStmt):
-            self.declaration(st.decl)
+            self.declaration(st.decl, in_list=in_list)
         elif isinstance(st, ExprStmt):
             if st.expr is not None:
                 self.expr(st.expr)

@@ -1,14 +1,18 @@
 """Command line: tools/glslmin [--keep NAME,...] [--format text|header]
 [--readable] [-o OUT] FILE..."""
 import argparse
+import errno
 import json
 import os
+import stat
 import sys
 import tempfile
+import threading
+import traceback
 
 from . import GlslError
 from .analyse import Analysis
-from .header import c_identifier, make_header
+from .header import identifiers, make_header
 from .parser import parse
 from .preprocess import directive_text, preprocess, resolve_includes
 from .printer import join, print_tu
@@ -50,13 +54,44 @@ def minify(path, keep=(), readable_only=False):
     return minify_units([path], keep)[0]
 
 
-def write_atomic(path, text):
-    d = os.path.dirname(os.path.abspath(path))
+def _umask():
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def write_output(path, text):
+    """Writes `text` (UTF-8) to `path` so that a failure leaves what was there:
+    * a regular file or a new name: a temp file in the same folder, renamed over it; a new
+      file gets the mode the umask gives (0666 & ~umask), a replaced one keeps its mode;
+    * a symlink: the same, at the file it points to (the link stays a link);
+    * an existing FIFO, character device or socket: written through (it cannot be replaced
+      by a rename without destroying it, e.g. /dev/stdout);
+    * anything else (a folder, a block device): refused.
+    Raises OSError (with strerror) on failure."""
+    data = text.encode('utf-8')
+    try:
+        st = os.stat(path)            # follows a symlink: what would be written
+    except FileNotFoundError:
+        st = None
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        if stat.S_ISFIFO(st.st_mode) or stat.S_ISCHR(st.st_mode) or stat.S_ISSOCK(st.st_mode):
+            with open(path, 'wb') as f:
+                f.write(data)
+            return
+        raise OSError(errno.EISDIR if stat.S_ISDIR(st.st_mode) else errno.EINVAL,
+                      'is a directory' if stat.S_ISDIR(st.st_mode) else
+                      'not a regular file, FIFO or character device')
+    target = os.path.realpath(path) if os.path.islink(path) else path
+    mode = stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask()
+    d = os.path.dirname(os.path.abspath(target))
     fd, tmp = tempfile.mkstemp(dir=d, prefix='.glslmin-', suffix='.tmp')
     try:
-        with os.fdopen(fd, 'w', encoding='utf-8', newline='\n') as f:
-            f.write(text)
-        os.replace(tmp, path)
+        with os.fdopen(fd, 'wb') as f:
+            f.write(data)
+            f.flush()
+            os.fchmod(f.fileno(), mode)
+        os.replace(tmp, target)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
@@ -69,11 +104,12 @@ def sizes_json(entries, fmt, readable_only):
     itself (`embedded`, for tools that compress it) and, in header mode, the C identifier it got.
     Tools read this instead of scraping the header or re-deriving the identifier rule."""
     shaders = []
+    names = identifiers([path for path, _ in entries]) if fmt == 'header' else {}
     for path, text in entries:
         shaders.append({
             'file': path,
             'name': os.path.basename(path),
-            'identifier': c_identifier(path) if fmt == 'header' else None,
+            'identifier': names.get(path),
             'raw_bytes': len(resolve_includes(path)[0].encode('utf-8')),
             'embedded_bytes': len(text.encode('utf-8')),
             'embedded': text,
@@ -90,7 +126,55 @@ class _Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
+# Deep nesting (a 20,000-term sum parses as a 20,000-deep tree) is handled by recursion; the
+# work runs on a thread with a large stack so that this limit, not the C stack, is what stops it.
+MAX_DEPTH = 40000
+STACK_BYTES = 512 << 20
+
+
 def main(argv=None):
+    """Runs the tool; any unexpected exception becomes one line 'glslmin: internal error: ...'
+    and exit 2, never a traceback (GLSLMIN_TRACEBACK=1 prints it, for debugging)."""
+    result = []
+
+    def work():
+        try:
+            result.append(_main(argv))
+        except SystemExit as e:
+            result.append(e.code if isinstance(e.code, int) else 2)
+        except RecursionError:
+            sys.stderr.write('glslmin: nesting too deep (more than about %d levels of '
+                             'expressions or statements)\n' % (MAX_DEPTH // 4))
+            result.append(1)
+        except MemoryError:
+            sys.stderr.write('glslmin: out of memory\n')
+            result.append(1)
+        except BaseException as e:  # noqa: B902 -- the guard of last resort
+            if os.environ.get('GLSLMIN_TRACEBACK'):
+                traceback.print_exc()
+            msg = ' '.join(('%s: %s' % (type(e).__name__, e)).split())
+            sys.stderr.write('glslmin: internal error: %s\n' % msg[:300])
+            result.append(2)
+
+    old_limit = sys.getrecursionlimit()
+    old_stack = threading.stack_size()
+    try:
+        sys.setrecursionlimit(MAX_DEPTH)
+        threading.stack_size(STACK_BYTES)
+        t = threading.Thread(target=work, daemon=True)
+        t.start()
+        while t.is_alive():
+            t.join(0.1)
+    except KeyboardInterrupt:
+        sys.stderr.write('glslmin: interrupted\n')
+        return 130
+    finally:
+        threading.stack_size(old_stack)
+        sys.setrecursionlimit(old_limit)
+    return result[0] if result else 2
+
+
+def _main(argv=None):
     ap = _Parser(prog='tools/glslmin', description='Minify GLSL shaders.')
     ap.add_argument('--keep', action='append', default=[], metavar='NAME,...',
                     help='names never renamed or removed')
@@ -131,17 +215,27 @@ def main(argv=None):
         sys.stderr.write('%s\n' % e)
         return 1
     except RecursionError:
-        sys.stderr.write('%s:1:1: nesting too deep\n' % args.files[0])
+        sys.stderr.write('%s:1:1: nesting too deep (more than about %d levels of expressions '
+                         'or statements)\n' % (args.files[0], MAX_DEPTH // 4))
         return 1
     outputs = [(args.out, text)] if args.out else []
     if sizes is not None:
         outputs.append((args.sizes, sizes))
     for path, data in outputs:
         try:
-            write_atomic(path, data)
+            write_output(path, data)
         except OSError as e:
-            sys.stderr.write('glslmin: cannot write %s: %s\n' % (path, e.strerror))
+            sys.stderr.write('glslmin: cannot write %s: %s\n' % (path, e.strerror or e))
             return 1
     if not args.out:
-        sys.stdout.write(text)
+        try:
+            sys.stdout.buffer.write(text.encode('utf-8'))
+            sys.stdout.flush()
+        except BrokenPipeError:
+            # the reader went away (| head): not our error; keep Python from reporting it
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return 1
+        except OSError as e:
+            sys.stderr.write('glslmin: cannot write to standard output: %s\n' % (e.strerror or e))
+            return 1
     return 0

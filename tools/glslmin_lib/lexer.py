@@ -24,6 +24,46 @@ _HEX = re.compile(r'0[xX][0-9a-fA-F]+[uU]?')
 _INT = re.compile(r'\d+[uU]?')
 _IDENT = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
 _SPACE = re.compile(r'[ \t\r\f\v]+')
+_DIGITS = frozenset('0123456789')
+_WORD = frozenset('abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ_0123456789')
+# Magnitudes a float or double literal can have: beyond them the literal is surely a mistake
+# (a double's range is about 1e-324 .. 1.8e308), and its digits are not worth computing with.
+_EXP_LIMIT = 400
+
+
+def _number_problem(t):
+    """Why number literal t is not valid GLSL, or None."""
+    low = t.lower()
+    if low.startswith('0x'):
+        digits = low[2:].rstrip('u')
+        if len(digits.lstrip('0')) > 8:
+            return "integer literal '%s' does not fit in 32 bits" % t
+        return None
+    if '.' in low or 'e' in low:
+        mant, _, exp = low.rstrip('lf').partition('e')
+        digits = mant.replace('.', '').lstrip('0')
+        if not digits:
+            return None                      # zero, whatever its exponent
+        point = mant.find('.')
+        int_digits = len(mant.replace('.', '')) if point < 0 else point
+        try:
+            e = int(exp) if exp else 0
+        except ValueError:
+            return "invalid number literal '%s'" % t
+        magnitude = e + int_digits - (len(mant.replace('.', '')) - len(digits))
+        if len(digits) > 1000 or not -_EXP_LIMIT < magnitude < _EXP_LIMIT:
+            return "floating-point literal '%s' out of range" % (t if len(t) < 40 else t[:37] + '...')
+        return None
+    body = low.rstrip('u')
+    if len(body) > 1 and body[0] == '0':
+        if set(body) - set('01234567'):
+            return "invalid octal literal '%s' (digits 8 and 9 are not octal)" % t
+        if len(body.lstrip('0')) > 11 or int(body, 8) > 0xFFFFFFFF:
+            return "integer literal '%s' does not fit in 32 bits" % t
+        return None
+    if len(body) > 10 or int(body) > 0xFFFFFFFF:
+        return "integer literal '%s' does not fit in 32 bits" % (t if len(t) < 40 else t[:37] + '...')
+    return None
 
 
 class Token:
@@ -106,15 +146,19 @@ def lex(text, file='<input>', keep_newlines=True):
             space = True
             continue
         start_col = col
-        if c.isdigit() or (c == '.' and i + 1 < n and text[i + 1].isdigit()):
+        # GLSL's character set is ASCII: str.isdigit/isalpha would also take '²' or 'ö'
+        if c in _DIGITS or (c == '.' and i + 1 < n and text[i + 1] in _DIGITS):
             m = _HEX.match(text, i) or _FLOAT.match(text, i) or _INT.match(text, i)
             t = m.group(0)
             j = m.end()
-            if j < n and (text[j].isalnum() or text[j] == '_'):
+            if j < n and text[j] in _WORD:
                 raise GlslError(file, line, start_col,
                                 "invalid number literal '%s'" % (t + text[j]))
+            problem = _number_problem(t)
+            if problem:
+                raise GlslError(file, line, start_col, problem)
             toks.append(Token('num', t, file, line, start_col, space))
-        elif c.isalpha() or c == '_':
+        elif c in _WORD:
             m = _IDENT.match(text, i)
             t = m.group(0)
             toks.append(Token('id', t, file, line, start_col, space))
@@ -131,7 +175,8 @@ def lex(text, file='<input>', keep_newlines=True):
                     t = op
                     break
             else:
-                raise GlslError(file, line, col, "unexpected character '%s'" % c)
+                shown = c if ' ' < c <= '~' else 'U+%04X' % ord(c)
+                raise GlslError(file, line, col, "unexpected character '%s'" % shown)
             toks.append(Token('op', t, file, line, start_col, space))
         i += len(t)
         col += len(t)

@@ -14,6 +14,7 @@ Two modes:
   included) is kept as it is, as lists of tokens per logical line.
 """
 import os
+import stat
 
 from . import GlslError, error_at
 from .lexer import Token, lex
@@ -41,14 +42,44 @@ def _lines(toks):
             cur.append(t)
 
 
-def _read(path, tok):
+# Bounds that keep a hostile or mistaken input from taking unbounded memory or time: no real
+# shader comes near them (the project's largest, scene.frag with its include, is 6 kB and
+# expands to about 2,000 tokens).
+MAX_FILE_BYTES = 4 << 20
+MAX_EXPANDED_TOKENS = 250_000
+
+
+def _located_decode(data, path):
+    """Text of UTF-8 `data`; a bad byte is an error at its line and column (a UTF-8 BOM at the
+    start is dropped: editors on Windows write one)."""
+    if data.startswith(b'\xef\xbb\xbf'):
+        data = data[3:]
     try:
-        with open(path, encoding='utf-8') as f:
-            return f.read()
-    except OSError as e:
+        return data.decode('utf-8')
+    except UnicodeDecodeError as e:
+        before = data[:e.start]
+        line = before.count(b'\n') + 1
+        col = len(before) - (before.rfind(b'\n') + 1) + 1
+        raise GlslError(path, line, col, 'not UTF-8 text (byte 0x%02x)' % data[e.start])
+
+
+def _read(path, tok):
+    """Text of a source file. An #include must name a regular file (not a FIFO or device,
+    which could block or never end); any file is read up to MAX_FILE_BYTES."""
+    def fail(message):
         if tok is None:
-            raise GlslError(path, 1, 1, 'cannot read file: %s' % e.strerror)
-        raise error_at(tok, "cannot include '%s': %s" % (path, e.strerror))
+            return GlslError(path, 1, 1, message)
+        return error_at(tok, "cannot include '%s': %s" % (path, message))
+    try:
+        if tok is not None and not stat.S_ISREG(os.stat(path).st_mode):
+            raise fail('not a regular file')
+        with open(path, 'rb') as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+    except OSError as e:
+        raise fail('cannot read file: %s' % e.strerror if tok is None else e.strerror)
+    if len(data) > MAX_FILE_BYTES:
+        raise fail('file larger than %d MiB' % (MAX_FILE_BYTES >> 20))
+    return _located_decode(data, path)
 
 
 def _include_path(line, cur_file):
@@ -89,6 +120,7 @@ class Preprocessor:
         self.out = []          # expand mode: tokens; raw mode: lines
         self.conds = []        # [active, taken, seen_else, tok]
         self.pending = []      # non-directive tokens waiting for expansion
+        self.expanded = 0      # tokens produced by macro substitution so far (bounded)
 
     # -- driver --------------------------------------------------------------
     def run(self):
@@ -296,73 +328,85 @@ class Preprocessor:
         return None
 
     def expand(self, toks):
-        toks = list(toks)
-        i = 0
-        while i < len(toks):
-            t = toks[i]
+        """Macro expansion with rescanning: a replacement goes back in front of the rest of the
+        input, so it is rescanned together with what follows (a function-like macro name at
+        its end takes its arguments from there). Linear in the tokens produced."""
+        out = []
+        stack = list(reversed(toks))      # the rest of the input, next token last
+        while stack:
+            t = stack.pop()
             if t.kind != 'id':
-                i += 1
+                out.append(t)
                 continue
             p = self.predefined(t)
             if p is not None:
-                toks[i] = p
-                i += 1
+                out.append(p)
                 continue
             m = self.macros.get(t.text)
             if m is None or t.text in t.hide:
-                i += 1
+                out.append(t)
                 continue
             hide = t.hide | {m.name}
             if m.params is None:
-                repl = self.substitute(m, {}, hide, t)
-                toks[i:i + 1] = repl
+                stack.extend(reversed(self.substitute(m, {}, hide, t)))
                 continue
-            if i + 1 >= len(toks) or toks[i + 1].text != '(':
-                i += 1
+            if not stack or stack[-1].text != '(':
+                out.append(t)
                 continue
-            args, end = self.collect_args(toks, i + 1, t)
+            args = self.collect_args(stack, t)
             if len(args) == 1 and not args[0] and not m.params:
                 args = []
             if len(args) != len(m.params):
                 raise error_at(t, "macro '%s' expects %d arguments, got %d"
                                % (m.name, len(m.params), len(args)))
-            repl = self.substitute(m, dict(zip(m.params, args)), hide, t)
-            toks[i:end + 1] = repl
-        return toks
+            stack.extend(reversed(self.substitute(m, dict(zip(m.params, args)), hide, t)))
+        return out
 
-    def collect_args(self, toks, i, name_tok):
+    def collect_args(self, stack, name_tok):
+        """Pops '(' arguments ')' off the input stack; returns the argument token lists."""
+        stack.pop()                      # '('
         depth = 0
         args = [[]]
-        j = i + 1
-        while j < len(toks):
-            t = toks[j]
+        while stack:
+            t = stack.pop()
             if t.text == '(':
                 depth += 1
             elif t.text == ')':
                 if depth == 0:
-                    return args, j
+                    return args
                 depth -= 1
             elif t.text == ',' and depth == 0:
                 args.append([])
-                j += 1
                 continue
             args[-1].append(t)
-            j += 1
         raise error_at(name_tok, "unterminated call of macro '%s' "
                                  "(arguments must not cross a directive)" % name_tok.text)
+
+    def count(self, n, at):
+        """Bounds the work of macro expansion (a macro that doubles its body at each level
+        would otherwise take memory without bound)."""
+        self.expanded += n
+        if self.expanded > MAX_EXPANDED_TOKENS:
+            raise error_at(at, 'macro expansion produces more than %d tokens'
+                           % MAX_EXPANDED_TOKENS)
 
     def substitute(self, m, args, hide, at):
         body = m.body
         out = []
+        expanded = {}                    # each argument is expanded once, however often used
         for k, bt in enumerate(body):
             if bt.kind == 'id' and bt.text in args:
                 pasted = (k > 0 and body[k - 1].text == '##') or \
                          (k + 1 < len(body) and body[k + 1].text == '##')
                 arg = args[bt.text]
                 if not pasted:
-                    arg = self.expand([a.copy() for a in arg])
+                    if bt.text not in expanded:
+                        expanded[bt.text] = self.expand(arg)
+                    arg = expanded[bt.text]
+                self.count(len(arg), at)
                 out.extend(a.copy(hide=a.hide | hide) for a in arg)
             else:
+                self.count(1, at)
                 out.append(bt.copy(file=at.file, line=at.line, col=at.col,
                                    hide=bt.hide | hide))
         # token pasting
@@ -382,6 +426,19 @@ class Preprocessor:
         if out:
             out[0] = out[0].copy(space=at.space)
         return out
+
+
+def _wrap(v):
+    """#if arithmetic in 64-bit two's complement (as a C preprocessor's intmax_t), so that no
+    expression grows without bound."""
+    v &= (1 << 64) - 1
+    return v - (1 << 64) if v >> 63 else v
+
+
+def _div(a, b):
+    """C division: the quotient truncated toward zero, in exact integer arithmetic."""
+    q = abs(a) // abs(b)
+    return q if (a < 0) == (b < 0) else -q
 
 
 class _CondEval:
@@ -404,10 +461,13 @@ class _CondEval:
         while self.peek() in self.BIN[level]:
             op = self.peek()
             self.i += 1
+            at = self.t[self.i - 1]
             r = self.expr(level + 1)
             if op in ('/', '%') and r == 0:
-                raise error_at(self.at, 'division by zero in #if')
-            v = {
+                raise error_at(at, 'division by zero in #if')
+            if op in ('<<', '>>') and not 0 <= r < 64:
+                raise error_at(at, 'shift count %d out of range 0..63 in #if' % r)
+            v = _wrap({
                 '||': lambda a, b: int(bool(a) or bool(b)),
                 '&&': lambda a, b: int(bool(a) and bool(b)),
                 '|': lambda a, b: a | b, '^': lambda a, b: a ^ b,
@@ -417,8 +477,8 @@ class _CondEval:
                 '>=': lambda a, b: int(a >= b), '<<': lambda a, b: a << b,
                 '>>': lambda a, b: a >> b, '+': lambda a, b: a + b,
                 '-': lambda a, b: a - b, '*': lambda a, b: a * b,
-                '/': lambda a, b: int(a / b), '%': lambda a, b: a - b * int(a / b),
-            }[op](v, r)
+                '/': _div, '%': lambda a, b: a - b * _div(a, b),
+            }[op](v, r))
         return v
 
     def unary(self):
@@ -426,7 +486,7 @@ class _CondEval:
         if p in ('+', '-', '!', '~'):
             self.i += 1
             v = self.unary()
-            return {'+': v, '-': -v, '!': int(not v), '~': ~v}[p]
+            return _wrap({'+': v, '-': -v, '!': int(not v), '~': ~v}[p])
         if p == '(':
             self.i += 1
             v = self.expr(0)
@@ -439,10 +499,17 @@ class _CondEval:
             self.i += 1
             s = tok.text.rstrip('uU')
             try:
-                return int(s, 0) if not (len(s) > 1 and s[0] == '0' and s[1] in '01234567') \
-                    else int(s, 8)
+                if s[:2].lower() == '0x':
+                    v = int(s[2:], 16)
+                elif len(s) > 1 and s[0] == '0':
+                    v = int(s, 8)
+                else:
+                    v = int(s, 10)
             except ValueError:
                 raise error_at(tok, "bad integer '%s' in #if" % tok.text)
+            if v >= 1 << 64:
+                raise error_at(tok, "integer '%s' too large for #if" % tok.text)
+            return _wrap(v)
         tok = self.t[self.i] if self.i < len(self.t) else self.at
         raise error_at(tok, 'bad #if expression')
 

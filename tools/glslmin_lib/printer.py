@@ -4,6 +4,8 @@ Emits a token list from the AST; parentheses only where precedence or
 associativity needs them; a space only between two tokens that would
 otherwise lex differently; preprocessor lines on their own lines.
 """
+import re
+
 from .lexer import split_tokens
 from .parser import (Assign, Binary, Block, Call, Case, Compound, Declaration,
                      DeclStmt, Directive, DoWhile, ExprStmt, Field, For, FuncDef,
@@ -16,12 +18,17 @@ NL = object()     # marker: a newline must be here
 _space_cache = {}
 
 
+_IDENT_RE = re.compile(r'[A-Za-z_][A-Za-z0-9_]*\Z')
+
+
 def need_space(a, b):
-    key = (a, b)
+    # whether a space is needed depends on an identifier only through its being one: one
+    # cache entry for all identifiers keeps the cache small and the lexer out of the loop
+    key = ('a' if _IDENT_RE.match(a) else a, 'a' if _IDENT_RE.match(b) else b)
     r = _space_cache.get(key)
     if r is None:
         try:
-            r = split_tokens(a + b) != split_tokens(a) + split_tokens(b)
+            r = split_tokens(key[0] + key[1]) != split_tokens(key[0]) + split_tokens(key[1])
         except Exception:
             r = True
         _space_cache[key] = r

@@ -85,14 +85,14 @@ def rename(analyses, keep=()):
                 unit_globals.add(s.name)
         for f, locs in a.func_locals.items():
             avoid = set(reserved) | unit_globals | {g.name for g in a.func_globals[f]}
-            taken = set()
+            # one walk along the name sequence per function: every name before the walk's
+            # position is avoided or already given, so the next free one is ahead (linear in
+            # the number of locals, not quadratic)
+            free = (n for n in _names() if n not in avoid)
             for s in sorted(locs, key=lambda s: -len(s.refs)):
                 if not s.renamable:
                     continue
-                for new in _names():
-                    if new not in avoid and new not in taken:
-                        break
-                taken.add(new)
+                new = next(free)
                 for r in s.refs:
                     r.name = new
                 s.name = new

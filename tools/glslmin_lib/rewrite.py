@@ -1,6 +1,6 @@
 """AST rewrites: literal shortening, constructor shortening, dead-code
 removal, declaration merging, prototype parameter names."""
-from decimal import Decimal
+from decimal import Decimal, localcontext
 
 from .analyse import Analysis
 from .glsl_names import FLOAT_CTORS, VEC_CTORS
@@ -28,7 +28,10 @@ def shortest_float(d):
     """Shortest GLSL spelling of the non-negative Decimal d, exactly equal."""
     if d == 0:
         return '0.'
-    _, digits, exp = d.normalize().as_tuple()
+    with localcontext() as ctx:
+        # exact: the lexer bounds a literal to 1000 digits and exponents to a few hundred
+        ctx.prec, ctx.Emax, ctx.Emin = 2000, 10 ** 6, -10 ** 6
+        _, digits, exp = d.normalize().as_tuple()
     s = ''.join(map(str, digits))
     if exp >= 0:
         pos = s + '0' * exp + '.'
@@ -144,17 +147,20 @@ def remove_dead(tu, keep=()):
     removed = 0
     while True:
         a = Analysis(tu, keep)
+        live = a.live()
         dead = set()
         for s in a.symbols:
+            if s in live:
+                continue
             if s.kind == 'func':
-                if a.has_main and s.removable and s.uses == 0:
+                if a.has_main and s.removable:
                     for f in s.decl:
                         dead.add(id(f))
-            elif s.kind == 'var' and s.uses == 0 and s.removable:
+            elif s.kind == 'var' and s.removable:
                 if s.func is None and not a.has_main:
                     continue
                 dead.add(id(s.refs[0]))
-            elif s.kind == 'struct' and s.uses == 0 and s.renamable and a.has_main:
+            elif s.kind == 'struct' and s.renamable and a.has_main:
                 dead.add(id(s.sd))
         count = 0
         before = len(tu.items)
