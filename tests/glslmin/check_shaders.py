@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Minify every project shader (shaders/*.vert|frag|comp|geom|tesc|tese), in
 text form one by one and as one header call, and compile each output with
-glslangValidator.  Usage: check_shaders.py [SHADER_DIR] [GLSLANG]."""
+glslangValidator; the minified output must compute what the source computes (the
+same SPIR-V after spirv-opt -O, up to ids and names: support.optimized_spirv).
+Usage: check_shaders.py [SHADER_DIR] [GLSLANG]."""
 import glob
 import os
 import subprocess
@@ -11,6 +13,9 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 TOOL = os.path.join(ROOT, 'tools', 'glslmin')
+sys.path.insert(0, HERE)
+import support  # noqa: E402
+from glslmin_lib.cli import readable  # noqa: E402
 STAGES = ('vert', 'frag', 'comp', 'geom', 'tesc', 'tese')
 
 
@@ -41,6 +46,16 @@ def main():
                 if not mode:
                     raw += os.path.getsize(f)
                     small += os.path.getsize(out)
+                    with open(out) as fh:
+                        text = fh.read()
+                    ok_a, log_a, a = support.optimized_spirv(readable(f), stage)
+                    ok_b, log_b, b = support.optimized_spirv(text, stage)
+                    pa, pb = support.spirv_dis_profile(a), support.spirv_dis_profile(b)
+                    if not (ok_a and ok_b) or pa != pb:
+                        diff = sorted(k for k in set(pa) | set(pb) if pa[k] != pb[k])[:5]
+                        print('FAIL %s: optimized SPIR-V differs: %s%s%s'
+                              % (f, diff, log_a, log_b))
+                        failed += 1
         h = os.path.join(d, 'shaders.h')
         p = subprocess.run([sys.executable, TOOL, '--format', 'header', '-o', h] + files,
                            capture_output=True, text=True)

@@ -1,16 +1,26 @@
 """Every corpus shader: the minified output compiles wherever the input
-does, is strictly smaller, and (for most) has the same SPIR-V."""
+does, is strictly smaller, and computes the same (optimized SPIR-V)."""
 import unittest
 
 import support
 from glslmin_lib.cli import minify, readable
 
-# shaders whose SPIR-V must be identical up to names (no dead code in them)
-SAME_SPIRV = ['arrays.frag', 'constructors.frag', 'expressions.frag', 'inout_params.frag',
-              'literals.frag', 'loops_switch.frag', 'macros.frag', 'overloads.frag',
-              'shadowing.frag', 'structs.frag', 'swizzles.frag', 'compute_blur.comp',
-              'compute_particles.comp', 'uniform_blocks.vert', 'include_basic.frag',
-              'interface_pair.vert', 'geometry.geom', 'merge_decls.frag', 'prototypes.frag']
+# Every corpus shader that compiles must compute the same thing after minifying: the SPIR-V of
+# input and output, each through `spirv-opt -O` (inlining, SSA, constant folding, dead code),
+# must be the same instruction multiset up to ids and names (support.optimized_spirv). Where
+# the optimizer cannot see that two forms are equal, the shader is listed here with the reason,
+# and only its constant values are compared.
+OPTIMIZER_BLIND = {
+    # float(1.lf + .5lf + 1e6lf) inlined into a float expression is folded by glslang at
+    # compile time; in the input the double local is converted at run time (OpFConvert,
+    # which spirv-opt does not fold). Same value, 1000001.5.
+    'literals.frag',
+}
+
+
+def constant_values(disassembly):
+    import re
+    return sorted(re.findall(r'= OpConstant %\d+ (\S+)', disassembly))
 
 
 @unittest.skipUnless(support.GLSLANG, 'glslangValidator not found')
@@ -36,10 +46,26 @@ class CorpusTest(unittest.TestCase):
         self.assertTrue(ok, '%s: minified output does not compile:\n%s\n%s' % (name, log, out))
         ok_r, log_r, _ = support.compile_glsl(readable(path), stage)
         self.assertTrue(ok_r, log_r)
-        if name in SAME_SPIRV:
-            a, b = support.spirv_profile(spv_in), support.spirv_profile(spv_out)
-            diff = {k: (a[k], b[k]) for k in set(a) | set(b) if a[k] != b[k]}
-            self.assertEqual(diff, {}, name + ': SPIR-V differs')
+        ok_a, log_a, opt_in = support.optimized_spirv(source, stage)
+        ok_b, log_b, opt_out = support.optimized_spirv(out, stage)
+        self.assertTrue(ok_a and ok_b, log_a + log_b)
+        if name in OPTIMIZER_BLIND:
+            self.assertEqual(set(constant_values(opt_in)), set(constant_values(opt_out)))
+            return
+        a, b = support.spirv_dis_profile(opt_in), support.spirv_dis_profile(opt_out)
+        diff = {k: (a[k], b[k]) for k in set(a) | set(b) if a[k] != b[k]}
+        self.assertEqual(diff, {}, name + ': optimized SPIR-V differs')
+
+    def test_comparison_sees_a_changed_computation(self):
+        # the check itself: one constant changed, or one operation, must show
+        src = readable(support.corpus_file('expressions.frag'))
+        out = minify(support.corpus_file('expressions.frag'))
+        _, _, ref = support.optimized_spirv(src, 'frag')
+        for bad in (out.replace('*', '+', 1), out.replace('2', '3', 1)):
+            self.assertNotEqual(bad, out)
+            ok, log, got = support.optimized_spirv(bad, 'frag')
+            self.assertTrue(ok, log + bad)
+            self.assertNotEqual(support.spirv_dis_profile(ref), support.spirv_dis_profile(got))
 
 
 def _make(name):

@@ -55,6 +55,11 @@ def layout_names(quals):
     return names
 
 
+def _walk(node):
+    from .rewrite import walk
+    return walk(node)
+
+
 class _Collector:
     """Stands for a declaration's symbols while its type is analysed (see declaration)."""
 
@@ -73,12 +78,16 @@ class Analysis:
         self.kept_members = set()  # member names that must not change
         self.interface_types = set()  # struct names used by interface variables
         self.has_main = False
+        # an entry point: main, or a function the caller keeps (--keep), so that code no
+        # entry point reaches can go
+        self.has_entry = False
         self.scopes = [self.globals]
         self.cur_func = None
         self.owner = None         # the removable declaration being analysed (None: a root)
         self.roots = set()        # symbols used outside every removable declaration
         self.deps = {}            # removable declaration's Symbol -> Symbols it uses
         self._live = None
+        self._refs = {}           # id(node) -> Symbol, as far as the walk has come
         self.run()
 
     # -- scopes ------------------------------------------------------------------
@@ -86,6 +95,7 @@ class Analysis:
         if sym.name in self.keep:
             sym.renamable = False
         sym.refs.append(node)
+        self._refs[id(node)] = sym
         self.scopes[-1][sym.name] = sym
         self.symbols.append(sym)
         if self.cur_func is not None:
@@ -104,6 +114,7 @@ class Analysis:
             self.externals.add(name)
             return None
         sym.refs.append(node)
+        self._refs[id(node)] = sym
         sym.uses += 1
         if self.owner is None:
             self.roots.add(sym)
@@ -145,8 +156,11 @@ class Analysis:
                     sym.removable = it.name != 'main' and it.name not in self.keep
                 sym.decl.append(it)
                 sym.refs.append(it)
+                self._refs[id(it)] = sym
                 if it.name == 'main' and it.body is not None:
                     self.has_main = True
+                if (it.name == 'main' or it.name in self.keep) and it.body is not None:
+                    self.has_entry = True
         for it in self.tu.items:
             self.external(it)
         for sd in self.interface_types:
@@ -245,7 +259,7 @@ class Analysis:
                 s.removable = pure and in_list
             syms.append(s)
         # a declaration that can go takes its type's and initializers' uses with it
-        can_go = [s.removable and (self.has_main or s.func is not None) for s in syms]
+        can_go = [s.removable and (self.has_entry or s.func is not None) for s in syms]
         collector = _Collector()
         self.owner = collector if syms and all(can_go) else saved
         self.type_spec(d.type, interface)
@@ -265,7 +279,7 @@ class Analysis:
     def function(self, f):
         fsym = self.globals[f.name]
         saved = self.owner
-        if self.has_main and fsym.removable:
+        if self.has_entry and fsym.removable:
             self.owner = fsym
         self.function_body(f)
         self.owner = saved
@@ -376,6 +390,70 @@ class Analysis:
             raise TypeError('cannot analyse %r' % (e,))
 
     # -- purity --------------------------------------------------------------------
+    def _ref_map(self):
+        return self._refs
+
+    def pure_function(self, sym):
+        """A user function whose call has no effect beyond its value: every overload has a
+        body, no out/inout parameter, writes no global or built-in variable, has no discard
+        and calls only pure functions (GLSL has no recursion, so this terminates)."""
+        cache = self.__dict__.setdefault('_pure', {})
+        if sym in cache:
+            return cache[sym]
+        cache[sym] = False            # while deciding (a cycle would be an error anyway)
+        refs = self._ref_map()
+        ok = True
+        for f in sym.decl:
+            if f.body is None and len(sym.decl) > 1:
+                continue              # a prototype of a defined overload
+            if f.body is None or any(set(p.type.quals) & {'out', 'inout'} for p in f.params):
+                ok = False
+                break
+            for n in _walk(f.body):
+                targets = []
+                if isinstance(n, Assign):
+                    targets.append(n.l)
+                elif isinstance(n, (Unary, Postfix)) and n.op in ('++', '--'):
+                    targets.append(n.e)
+                elif isinstance(n, Jump) and n.kind == 'discard':
+                    ok = False
+                elif isinstance(n, Call) and isinstance(n.fn, Ident):
+                    callee = refs.get(id(n.fn))
+                    if callee is not None and callee.kind == 'func':
+                        ok = ok and self.pure_function(callee)
+                    elif n.fn.name in IMPURE_FUNCTIONS or n.fn.name not in BUILTIN_FUNCTIONS:
+                        ok = False
+                    elif n.fn.name in ('modf', 'frexp', 'uaddCarry', 'usubBorrow',
+                                       'umulExtended', 'imulExtended'):
+                        targets.extend(n.args)
+                for t in targets:
+                    while isinstance(t, (Field, Index)):
+                        t = t.e
+                    ts = refs.get(id(t)) if isinstance(t, Ident) else None
+                    if ts is None or ts.func is None:
+                        ok = False        # a global, a built-in output or something unknown
+                if not ok:
+                    break
+            if not ok:
+                break
+        cache[sym] = ok
+        return ok
+
+    def function_reads(self, sym):
+        """Names of the global variables a user function reads, also through its callees."""
+        out, seen, work = set(), {sym}, [sym]
+        while work:
+            f = work.pop()
+            for fd in f.decl:
+                for g in self.func_globals.get(fd, ()):
+                    if g.kind == 'func':
+                        if g not in seen:
+                            seen.add(g)
+                            work.append(g)
+                    else:
+                        out.add(g.name)
+        return out
+
     def has_side_effects(self, e):
         if isinstance(e, (Assign,)):
             return True
@@ -397,8 +475,11 @@ class Analysis:
             elif isinstance(e.fn, Ident):
                 n = e.fn.name
                 sym = self.lookup(n)
-                if sym is not None or n not in BUILTIN_FUNCTIONS or n in IMPURE_FUNCTIONS:
-                    return True     # user functions may write out/inout or globals
+                if sym is not None and sym.kind == 'func':
+                    if not self.pure_function(sym):
+                        return True     # it may write out/inout arguments or globals
+                elif sym is not None or n not in BUILTIN_FUNCTIONS or n in IMPURE_FUNCTIONS:
+                    return True
             else:
                 if self.has_side_effects(e.fn):
                     return True

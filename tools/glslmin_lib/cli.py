@@ -128,8 +128,8 @@ class _Parser(argparse.ArgumentParser):
 
 # Deep nesting (a 20,000-term sum parses as a 20,000-deep tree) is handled by recursion; the
 # work runs on a thread with a large stack so that this limit, not the C stack, is what stops it.
-MAX_DEPTH = 40000
-STACK_BYTES = 512 << 20
+MAX_DEPTH = 150000
+STACK_BYTES = 1 << 30
 
 
 def main(argv=None):
@@ -143,8 +143,7 @@ def main(argv=None):
         except SystemExit as e:
             result.append(e.code if isinstance(e.code, int) else 2)
         except RecursionError:
-            sys.stderr.write('glslmin: nesting too deep (more than about %d levels of '
-                             'expressions or statements)\n' % (MAX_DEPTH // 4))
+            sys.stderr.write('glslmin: nesting too deep\n')
             result.append(1)
         except MemoryError:
             sys.stderr.write('glslmin: out of memory\n')
@@ -215,8 +214,8 @@ def _main(argv=None):
         sys.stderr.write('%s\n' % e)
         return 1
     except RecursionError:
-        sys.stderr.write('%s:1:1: nesting too deep (more than about %d levels of expressions '
-                         'or statements)\n' % (args.files[0], MAX_DEPTH // 4))
+        sys.stderr.write('%s:1:1: nesting too deep (expressions or statements nested '
+                         'tens of thousands deep)\n' % args.files[0])
         return 1
     outputs = [(args.out, text)] if args.out else []
     if sizes is not None:

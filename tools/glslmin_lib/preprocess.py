@@ -189,6 +189,8 @@ class Preprocessor:
                 self.profile = line[3].text
             self.out.append(Token('dir', directive_text(line), line[0].file,
                                   line[0].line, line[0].col))
+        elif name == 'pragma' and len(line) == 3 and line[2].text == 'once':
+            pass      # C's include guard, for files shared with C++: includes are once anyway
         elif name in ('extension', 'pragma'):
             self.out.append(Token('dir', directive_text(line), line[0].file,
                                   line[0].line, line[0].col))

@@ -153,14 +153,14 @@ def remove_dead(tu, keep=()):
             if s in live:
                 continue
             if s.kind == 'func':
-                if a.has_main and s.removable:
+                if a.has_entry and s.removable:
                     for f in s.decl:
                         dead.add(id(f))
             elif s.kind == 'var' and s.removable:
-                if s.func is None and not a.has_main:
+                if s.func is None and not a.has_entry:
                     continue
                 dead.add(id(s.refs[0]))
-            elif s.kind == 'struct' and s.renamable and a.has_main:
+            elif s.kind == 'struct' and s.renamable and a.has_entry:
                 dead.add(id(s.sd))
         count = 0
         before = len(tu.items)
@@ -249,8 +249,22 @@ def drop_prototype_names(tu):
 
 
 def rewrite(tu, keep=(), stats=None):
+    from .simplify import fold_constants, inline_constants, inline_single_use
     stats = stats if stats is not None else {}
     stats['dead'] = remove_dead(tu, keep)
+    for k in ('constants', 'folded', 'inlined'):
+        stats[k] = 0
+    for _ in range(8):            # each rewrite can open the way for another; few rounds do
+        c = inline_constants(tu, keep)
+        f = fold_constants(tu, keep)
+        i = inline_single_use(tu, keep)
+        d = remove_dead(tu, keep)
+        stats['constants'] += c
+        stats['folded'] += f
+        stats['inlined'] += i
+        stats['dead'] += d
+        if not (c or f or i or d):
+            break
     stats['literals'] = shorten_literals(tu)
     stats['constructors'] = shorten_constructors(tu)
     stats['merged'] = merge_declarations(tu)

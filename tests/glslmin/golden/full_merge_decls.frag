@@ -1,2 +1,2 @@
 #version 460
-layout(location=0)out vec4 c;uniform float u1,u2;const float a=1.5,b=2.5;void main(){float d=u1,e,f=d*a;vec2 g=vec2(u2),h=g*b;int i=1;const int j=2;e=f+d;c=vec4(d,e,f,float(i+j))+vec4(g,h);}
+layout(location=0)out vec4 a;uniform float u1,u2;void main(){float b=u1,c,d=b*1.5;vec2 e=vec2(u2);c=d+b;a=vec4(b,c,d,3)+vec4(e,e*2.5);}
