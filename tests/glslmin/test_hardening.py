@@ -264,7 +264,11 @@ class OutputTest(unittest.TestCase):
             fifo = os.path.join(d, 'pipe')
             os.mkfifo(fifo)
             got = []
-            reader = threading.Thread(target=lambda: got.append(open(fifo, 'rb').read()))
+
+            def read():
+                with open(fifo, 'rb') as f:
+                    got.append(f.read())
+            reader = threading.Thread(target=read)
             reader.start()
             p = support.run_tool('-o', fifo, self.SRC)
             reader.join(30)

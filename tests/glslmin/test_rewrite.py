@@ -1,5 +1,7 @@
 import unittest
+import struct
 from decimal import Decimal
+from fractions import Fraction
 
 import support  # noqa: F401
 from glslmin_lib.cli import minify
@@ -38,8 +40,27 @@ class LiteralTest(unittest.TestCase):
             if 'E' not in text and '.' not in text:
                 text += '.0'
             short = shorten_number(text)
-            self.assertEqual(Decimal(short), Decimal(text.replace('E', 'e')), text)
             self.assertLessEqual(len(short), len(text))
+            if Decimal(short) != Decimal(text.replace('E', 'e')):
+                # a float literal may take a shorter spelling of the same float32, for
+                # strtof and strtod-then-cast alike
+                a, b = Fraction(Decimal(short)), Fraction(Decimal(text))
+                self.assertEqual(struct.pack('<f', float(a)), struct.pack('<f', float(b)), text)
+                self.assertEqual(rewrite.float32_of(a), rewrite.float32_of(b), text)
+            # a double keeps its exact value
+            dshort = shorten_number(text + 'lf')
+            self.assertEqual(Decimal(dshort[:-2]), Decimal(text.replace('E', 'e')), text)
+
+    def test_float32_spelling(self):
+        for a, b in [('3.14159265', '3.1415927'), ('0.2270270270', '.22702703'),
+                     ('43758.5453', '43758.547'), ('3.14159265lf', '3.14159265lf'),
+                     ('0.1', '.1'), ('100000001.0', '1e8'),
+                     ('16777217.0', '16777217.')]:  # the last one: a tie, kept
+            self.assertEqual(shorten_number(a), b, a)
+        # halfway between two float32 values: strtof and strtod-then-cast could disagree,
+        # so the exact decimal stays
+        half = Fraction(1) + Fraction(1, 2 ** 24)          # between 1 and 1+2^-23
+        self.assertIsNone(rewrite.float32_of(half))
 
     def test_in_shader(self):
         self.assertEqual(run('float a=1.0+0.50*100000.0;', rewrite.shorten_literals),

@@ -118,9 +118,13 @@ class ConstantInlineTest(unittest.TestCase):
         self.assertEqual(out, 'out float o;void main(){o=.5*.5+.5;}\n')
 
     def test_long_literal_many_uses_kept(self):
+        src = 'const float P=3.14159265;out float o;void main(){o=P*P+P*P;}'
+        self.assertEqual(run(src, inline_constants, remove_dead),
+                         'const float P=3.14159265;out float o;void main(){o=P*P+P*P;}\n')
+        # up to three uses the literal goes in (cheaper once compressed)
         src = 'const float P=3.14159265;out float o;void main(){o=P*P+P;}'
         self.assertEqual(run(src, inline_constants, remove_dead),
-                         'const float P=3.14159265;out float o;void main(){o=P*P+P;}\n')
+                         'out float o;void main(){o=3.14159265*3.14159265+3.14159265;}\n')
 
     def test_conditions(self):
         for src in ['const float X=1;out float o;void main(){o=X/2.;}',   # int literal

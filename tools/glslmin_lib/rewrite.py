@@ -1,6 +1,8 @@
 """AST rewrites: literal shortening, constructor shortening, dead-code
 removal, declaration merging, prototype parameter names."""
+import struct
 from decimal import Decimal, localcontext
+from fractions import Fraction
 
 from .analyse import Analysis
 from .glsl_names import FLOAT_CTORS, VEC_CTORS
@@ -42,6 +44,67 @@ def shortest_float(d):
     return sci if len(sci) < len(pos) else pos
 
 
+def _f32_bits(x):
+    return struct.unpack('<I', struct.pack('<f', x))[0]
+
+
+def _f32_from_bits(b):
+    return struct.unpack('<f', struct.pack('<I', b))[0]
+
+
+def float32_of(q):
+    """The float32 a literal of exact value q (a Fraction) denotes, if every compiler agrees
+    on it: the correctly rounded value (as strtof gives it) equals the value through a double
+    (strtod, then a cast), and q is not halfway between two floats. None otherwise, and for
+    zero, subnormals, overflow."""
+    try:
+        y = struct.unpack('<f', struct.pack('<f', float(q)))[0]
+    except (OverflowError, struct.error):
+        return None
+    if y == 0 or abs(y) < 2.0 ** -126 or y != y or abs(y) == float('inf'):
+        return None
+    b = _f32_bits(abs(y))
+    if b + 1 >= 0x7f800000:
+        return None
+    up, down = Fraction(_f32_from_bits(b + 1)), Fraction(_f32_from_bits(b - 1))
+    a = abs(q)
+    fy = Fraction(abs(y))
+    # strictly nearer to y than to either neighbour: direct rounding gives y as well
+    if not (abs(a - fy) < abs(a - up) and abs(a - fy) < abs(a - down)):
+        return None
+    return y
+
+
+def shortest_float32(text):
+    """The shortest spelling of a float (not double) literal that denotes the same float32
+    for every compiler (see float32_of), or None to keep the exact decimal."""
+    d, suffix = float_value(text)
+    if suffix:
+        return None
+    q = Fraction(d)
+    y = float32_of(q)
+    if y is None:
+        return None
+    with localcontext() as ctx:
+        ctx.prec = 60
+        exact = Decimal(abs(y))
+        best = None
+        for digits in range(1, 10):
+            ctx.prec = digits
+            base = +exact                  # rounded to `digits` significant digits
+            step = Decimal(1).scaleb(base.adjusted() - digits + 1)
+            for cand in (base, base - step, base + step):
+                if cand <= 0:
+                    continue
+                if float32_of(Fraction(cand)) == abs(y):
+                    text_c = shortest_float(cand)
+                    if best is None or len(text_c) < len(best):
+                        best = text_c
+            if best is not None:
+                return best
+    return None
+
+
 def is_float_literal(text):
     t = text.lower()
     return not t.startswith('0x') and ('.' in t or 'e' in t)
@@ -76,7 +139,9 @@ def shorten_number(text):
         return text
     if is_float_literal(text):
         d, suffix = float_value(text)
-        return shortest_float(d) + suffix
+        exact = shortest_float(d) + suffix
+        short = shortest_float32(text)
+        return short if short is not None and len(short) < len(exact) else exact
     v, unsigned = int_value(text)
     u = 'u' if unsigned else ''
     cands = ['0x%x%s' % (v, u)]

@@ -449,13 +449,16 @@ def inline_constants(tu, keep=()):
         uses = s.refs[1:]
         if any(id(r) in lvalues for r in uses) or not all(isinstance(r, Ident) for r in uses):
             continue
-        c = const_value(dc.init)
-        if c is None or c[0] != d.type.name:
+        lit = dc.init
+        inner = lit.e if isinstance(lit, Unary) and lit.op == '-' else lit
+        if not isinstance(inner, Literal) or literal_type(inner.text) != d.type.name:
             continue
-        lit = make_literal(*c)
         length = len(print_expr(lit))
-        if len(uses) > 1 and len(uses) * (length - 1) > 3 + length:
-            continue                  # ',x=lit' once is cheaper than the literal each time
+        # Compressed, a repeated literal costs a match of a few bytes and the declaration
+        # ',x=lit' its whole length: up to three uses the literal wins; beyond, only a short
+        # one does
+        if len(uses) > 3 and len(uses) * (length - 1) > 3 + length:
+            continue
         if parents is None:
             parents = Parents(tu)
         for u in uses:

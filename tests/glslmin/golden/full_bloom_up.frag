@@ -1,0 +1,2 @@
+#version 460
+layout(location=0)in vec2 b;layout(binding=0)uniform sampler2D u_smaller;layout(binding=1)uniform sampler2D u_current;layout(location=0)uniform vec2 f;layout(location=1)uniform float e;layout(location=2)uniform float d;layout(location=0)out vec4 c;vec3 a(vec2 c){return texture(u_smaller,b+c*f*e).rgb;}void main(){vec3 e=a(vec2(0))*4.;e+=(a(vec2(-1,0))+a(vec2(1,0))+a(vec2(0,-1))+a(vec2(0,1)))*2.;e+=a(vec2(-1))+a(vec2(1,-1))+a(vec2(-1,1))+a(vec2(1));c=vec4(texture(u_current,b).rgb+e/16.*d,1);}

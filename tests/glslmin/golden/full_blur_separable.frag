@@ -1,0 +1,2 @@
+#version 460
+layout(location=0)in vec2 a;layout(binding=0)uniform sampler2D u_source;layout(location=0)uniform vec2 b;layout(location=0)out vec4 c;void main(){vec3 d=texture(u_source,a).rgb*.22702703;d+=texture(u_source,a+b*1.3846154).rgb*.31621623;d+=texture(u_source,a-b*1.3846154).rgb*.31621623;d+=texture(u_source,a+b*3.2307692).rgb*.07027027;d+=texture(u_source,a-b*3.2307692).rgb*.07027027;c=vec4(d,1);}
