@@ -164,6 +164,32 @@ class CliTest(unittest.TestCase):
                 text = f.read()
             self.assertIn('#define SQ(x)', text)
 
+    def test_rename_bound(self):
+        with tempfile.TemporaryDirectory() as d:
+            vert = os.path.join(d, 'a.vert')
+            frag = os.path.join(d, 'a.frag')
+            with open(vert, 'w') as f:
+                f.write('#version 460\nlayout(binding=2) uniform sampler2D heightmap;\n'
+                        'void main(){gl_Position=texture(heightmap,vec2(0));}\n')
+            with open(frag, 'w') as f:
+                f.write('#version 460\nlayout(binding=2) uniform sampler2D heightmap;\n'
+                        'layout(binding=0) uniform Frame{float t;} frame;\n'
+                        'uniform sampler2D by_name;\nout vec4 o;\n'
+                        'void main(){o=texture(heightmap,vec2(frame.t))+texture(by_name,vec2(0));}\n')
+            out = os.path.join(d, 'h.h')
+            p = support.run_tool('--format', 'header', '--rename-bound', '-o', out, vert, frag)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(out) as f:
+                text = f.read()
+            plain = support.run_tool(frag).stdout
+        self.assertNotIn('heightmap', text)
+        names = re.findall(r'binding=2\)uniform sampler2D (\w+);', text)
+        self.assertEqual(len(names), 2)
+        self.assertEqual(names[0], names[1])      # one name in both stages
+        self.assertIn('Frame{', text)             # block names stay
+        self.assertIn('by_name', text)            # no binding: looked up by name, kept
+        self.assertIn('heightmap', plain)         # without the option, kept
+
     def test_keep(self):
         p = support.run_tool('--keep', 'scale,value', support.corpus_file('shadowing.frag'))
         self.assertEqual(p.returncode, 0, p.stderr)

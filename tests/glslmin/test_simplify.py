@@ -101,6 +101,9 @@ class ConditionTest(unittest.TestCase):
         self.assertEqual(body('for(int i=0;i<k;++i){o+=u;}', fold_constants),
                          'for(int i=0;i<k;++i)o+=u;')
         self.assertEqual(body('{o=u;}{o+=1.;}', fold_constants), 'o=u;o+=1.;')
+        # assignments of a body joined by commas lose their braces; calls are not joined
+        self.assertEqual(body('if(u>0.){o=1.;o*=u;}', fold_constants), 'if(u>0.)o=1.,o*=u;')
+        self.assertEqual(body('if(u>0.){o=1.;f();}', fold_constants), 'if(u>0.){o=1.;f();}')
         # if(a){if(b)x;}else y; -- the printer keeps the else with the outer if
         self.assertEqual(body('if(u>0.){if(u>1.)o=1.;}else o=2.;', fold_constants),
                          'if(u>0.){if(u>1.)o=1.;}else o=2.;')

@@ -65,7 +65,10 @@ class _Collector:
 
 
 class Analysis:
-    def __init__(self, tu, keep=()):
+    def __init__(self, tu, keep=(), rename_bound=False):
+        # rename_bound: uniforms with a binding (samplers, images) may be renamed too; for a
+        # host that binds them by binding point and never looks their names up
+        self.rename_bound = rename_bound
         self.tu = tu
         self.keep = set(keep)
         self.symbols = []
@@ -250,7 +253,8 @@ class Analysis:
                 if dc.name in self.keep or is_reserved(dc.name):
                     s.renamable = False
                 elif storage & INTERFACE:
-                    s.renamable = 'location' in lay
+                    s.renamable = 'location' in lay or (
+                        self.rename_bound and 'binding' in lay and storage == {'uniform'})
                 s.removable = pure and (not storage or storage == {'shared'} or (
                     storage == {'uniform'} and not (lay & {'location', 'binding'})))
                 if dc.name in self.keep or is_reserved(dc.name):

@@ -37,21 +37,21 @@ def load(path):
     return parse(preprocess(path, expand=True))
 
 
-def minify_units(paths, keep=(), stats=None):
+def minify_units(paths, keep=(), stats=None, rename_bound=False):
     """Minify several files together (consistent renaming). Returns texts."""
     tus = [load(p) for p in paths]
     for tu in tus:
         rewrite(tu, keep, stats)
-    analyses = [Analysis(tu, keep) for tu in tus]
+    analyses = [Analysis(tu, keep, rename_bound) for tu in tus]
     rename(analyses, keep)
     return [print_tu(tu) for tu in tus]
 
 
-def minify(path, keep=(), readable_only=False):
+def minify(path, keep=(), readable_only=False, rename_bound=False):
     if readable_only:
         load(path)            # validate: a file that does not parse is an error
         return readable(path)
-    return minify_units([path], keep)[0]
+    return minify_units([path], keep, rename_bound=rename_bound)[0]
 
 
 def _umask():
@@ -180,6 +180,9 @@ def _main(argv=None):
     ap.add_argument('--format', choices=('text', 'header'), default='text')
     ap.add_argument('--readable', action='store_true',
                     help='only resolve includes and strip comments/blank space')
+    ap.add_argument('--rename-bound', action='store_true',
+                    help='also rename uniforms that have a binding (the host binds them by '
+                         'binding point, never by name)')
     ap.add_argument('-o', dest='out', metavar='OUT')
     ap.add_argument('--sizes', metavar='FILE.json',
                     help='also write per-shader sizes, identifiers and texts as JSON')
@@ -199,14 +202,14 @@ def _main(argv=None):
                          % (f, ' '.join(STAGES)))
     try:
         if args.format == 'text':
-            text = minify(args.files[0], keep, args.readable)
+            text = minify(args.files[0], keep, args.readable, args.rename_bound)
             entries = [(args.files[0], text)]
         else:
             stages = [f for f in args.files if f.endswith(STAGES)]
             if args.readable:
                 texts = [minify(f, keep, True) for f in stages]
             else:
-                texts = minify_units(stages, keep)
+                texts = minify_units(stages, keep, rename_bound=args.rename_bound)
             entries = list(zip(stages, texts))
             text = make_header(entries, args.files)
         sizes = sizes_json(entries, args.format, args.readable) if args.sizes else None

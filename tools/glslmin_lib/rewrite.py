@@ -96,7 +96,9 @@ def shortest_float32(text):
             for cand in (base, base - step, base + step):
                 if cand <= 0:
                     continue
-                if float32_of(Fraction(cand)) == abs(y):
+                # the cheap test (through a double) first, the exact one only if it passes
+                if struct.unpack('<f', struct.pack('<f', float(cand)))[0] == abs(y) and \
+                        float32_of(Fraction(cand)) == abs(y):
                     text_c = shortest_float(cand)
                     if best is None or len(text_c) < len(best):
                         best = text_c

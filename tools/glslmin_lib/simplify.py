@@ -241,14 +241,14 @@ class Folder:
             return s
         if isinstance(s, If):
             s.cond = self.expr(s.cond)
-            s.then = self.body(s.then)
-            if s.els is not None:
-                s.els = self.body(s.els)
             c = const_value(s.cond)
             if c and c[0] == 'bool':
                 self.n += 1
                 branch = s.then if c[1] else s.els
-                return branch if branch is not None else ExprStmt(None, tok=s.tok)
+                return self.stmt(branch) if branch is not None else ExprStmt(None, tok=s.tok)
+            s.then = self.body(s.then)
+            if s.els is not None:
+                s.els = self.body(s.els)
             if isinstance(s.els, ExprStmt) and s.els.expr is None:
                 s.els = None
             return s
@@ -292,6 +292,17 @@ class Folder:
                 not isinstance(s.stmts[0], (DeclStmt, Case)):
             self.n += 1
             s = s.stmts[0]
+        # {a=x;b=y;} -> a=x,b=y; : the comma operator evaluates left to right, and an
+        # assignment or ++/-- is never void (a call might be, so calls are not joined)
+        if isinstance(s, Compound) and len(s.stmts) > 1 and all(
+                isinstance(x, ExprStmt) and isinstance(x.expr, (Assign, Postfix)) or
+                isinstance(x, ExprStmt) and isinstance(x.expr, Unary) and
+                x.expr.op in ('++', '--') for x in s.stmts):
+            e = s.stmts[0].expr
+            for x in s.stmts[1:]:
+                e = Binary(',', e, x.expr, tok=x.tok)
+            self.n += 1
+            return ExprStmt(e, tok=s.tok)
         return s
 
     def stmts(self, lst):
