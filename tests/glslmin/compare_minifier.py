@@ -40,8 +40,9 @@ def lzma_raw(data):
 def to_es100(text):
     """The ES 1.00 form of a GLSL 4.60 fragment shader written in the common subset, or
     None if the shader uses something this mechanical translation does not cover."""
+    code = re.sub(r'//[^\n]*|/\*.*?\*/', '', text, flags=re.S)
     if re.search(r'\b(switch|textureLod|texelFetch|uint|uvec\d|flat|imageStore|shared)\b',
-                 text):
+                 code):
         return None
     text = re.sub(r'^\s*#version.*\n', '', text, count=1)
     text = re.sub(r'\blayout\s*\([^)]*\)\s*', '', text)
