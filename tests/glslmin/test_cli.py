@@ -102,6 +102,48 @@ class CliTest(unittest.TestCase):
         self.assertIsNotNone(m)
         self.assertIn('location=0)in vec2 %s;' % m.group(1), text)
 
+    def test_sizes_sidecar(self):
+        import json
+        from glslmin_lib.preprocess import resolve_includes
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, 'shaders.h')
+            sizes = os.path.join(d, 'shaders.json')
+            files = [support.corpus_file(n) for n in
+                     ('include_basic.frag', 'common.glsl', 'compute_blur.comp')]
+            p = support.run_tool('--format', 'header', '-o', out, '--sizes', sizes, *files)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(out) as f:
+                header = f.read()
+            with open(sizes, encoding='utf-8') as f:
+                doc = json.load(f)
+        self.assertEqual(doc['format'], 'header')
+        self.assertTrue(doc['minified'])
+        shaders = doc['shaders']
+        self.assertEqual([s['name'] for s in shaders], ['include_basic.frag', 'compute_blur.comp'])
+        for s in shaders:
+            # the identifier is the one in the header, and its string is the embedded text
+            m = re.search(r'static const char %s\[\] =\n((?:    ".*"\;?\n)+)' % s['identifier'],
+                          header)
+            self.assertIsNotNone(m, s['identifier'])
+            text = c_unescape(''.join(re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(1))))
+            self.assertEqual(text, s['embedded'])
+            self.assertEqual(s['embedded_bytes'], len(text.encode()))
+            raw = len(resolve_includes(s['file'])[0].encode())
+            self.assertEqual(s['raw_bytes'], raw)
+        # the include was resolved into the raw figure
+        self.assertGreater(shaders[0]['raw_bytes'], os.path.getsize(files[0]))
+
+    def test_sizes_sidecar_text_format(self):
+        import json
+        with tempfile.TemporaryDirectory() as d:
+            sizes = os.path.join(d, 's.json')
+            p = support.run_tool('--sizes', sizes, support.corpus_file('shadowing.frag'))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(sizes) as f:
+                doc = json.load(f)
+        self.assertEqual(doc['shaders'][0]['embedded'], p.stdout)
+        self.assertIsNone(doc['shaders'][0]['identifier'])
+
     def test_header_escaping(self):
         from glslmin_lib.header import c_string_lines, make_header
         pieces = c_string_lines('a"b\\c??=d\n' + 'x' * 250)
@@ -121,6 +163,32 @@ class CliTest(unittest.TestCase):
             with open(out) as f:
                 text = f.read()
             self.assertIn('#define SQ(x)', text)
+
+    def test_rename_bound(self):
+        with tempfile.TemporaryDirectory() as d:
+            vert = os.path.join(d, 'a.vert')
+            frag = os.path.join(d, 'a.frag')
+            with open(vert, 'w') as f:
+                f.write('#version 460\nlayout(binding=2) uniform sampler2D heightmap;\n'
+                        'void main(){gl_Position=texture(heightmap,vec2(0));}\n')
+            with open(frag, 'w') as f:
+                f.write('#version 460\nlayout(binding=2) uniform sampler2D heightmap;\n'
+                        'layout(binding=0) uniform Frame{float t;} frame;\n'
+                        'uniform sampler2D by_name;\nout vec4 o;\n'
+                        'void main(){o=texture(heightmap,vec2(frame.t))+texture(by_name,vec2(0));}\n')
+            out = os.path.join(d, 'h.h')
+            p = support.run_tool('--format', 'header', '--rename-bound', '-o', out, vert, frag)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(out) as f:
+                text = f.read()
+            plain = support.run_tool(frag).stdout
+        self.assertNotIn('heightmap', text)
+        names = re.findall(r'binding=2\)uniform sampler2D (\w+);', text)
+        self.assertEqual(len(names), 2)
+        self.assertEqual(names[0], names[1])      # one name in both stages
+        self.assertIn('Frame{', text)             # block names stay
+        self.assertIn('by_name', text)            # no binding: looked up by name, kept
+        self.assertIn('heightmap', plain)         # without the option, kept
 
     def test_keep(self):
         p = support.run_tool('--keep', 'scale,value', support.corpus_file('shadowing.frag'))

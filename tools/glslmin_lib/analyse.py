@@ -55,8 +55,20 @@ def layout_names(quals):
     return names
 
 
+def _walk(node):
+    from .rewrite import walk
+    return walk(node)
+
+
+class _Collector:
+    """Stands for a declaration's symbols while its type is analysed (see declaration)."""
+
+
 class Analysis:
-    def __init__(self, tu, keep=()):
+    def __init__(self, tu, keep=(), rename_bound=False):
+        # rename_bound: uniforms with a binding (samplers, images) may be renamed too; for a
+        # host that binds them by binding point and never looks their names up
+        self.rename_bound = rename_bound
         self.tu = tu
         self.keep = set(keep)
         self.symbols = []
@@ -69,8 +81,16 @@ class Analysis:
         self.kept_members = set()  # member names that must not change
         self.interface_types = set()  # struct names used by interface variables
         self.has_main = False
+        # an entry point: main, or a function the caller keeps (--keep), so that code no
+        # entry point reaches can go
+        self.has_entry = False
         self.scopes = [self.globals]
         self.cur_func = None
+        self.owner = None         # the removable declaration being analysed (None: a root)
+        self.roots = set()        # symbols used outside every removable declaration
+        self.deps = {}            # removable declaration's Symbol -> Symbols it uses
+        self._live = None
+        self._refs = {}           # id(node) -> Symbol, as far as the walk has come
         self.run()
 
     # -- scopes ------------------------------------------------------------------
@@ -78,6 +98,7 @@ class Analysis:
         if sym.name in self.keep:
             sym.renamable = False
         sym.refs.append(node)
+        self._refs[id(node)] = sym
         self.scopes[-1][sym.name] = sym
         self.symbols.append(sym)
         if self.cur_func is not None:
@@ -96,10 +117,31 @@ class Analysis:
             self.externals.add(name)
             return None
         sym.refs.append(node)
+        self._refs[id(node)] = sym
         sym.uses += 1
+        if self.owner is None:
+            self.roots.add(sym)
+        else:
+            self.deps.setdefault(self.owner, set()).add(sym)
         if self.cur_func is not None and sym.func is None:
             self.func_globals[self.cur_func].add(sym)
         return sym
+
+    def live(self):
+        """Symbols that a root reaches: a use outside every removable declaration is a root,
+        a use inside one (a removable local's or global's initializer or type, a removable
+        function's body) only keeps something alive if that declaration is alive itself. So a
+        chain of unused declarations is dead at once, not one link per pass."""
+        if self._live is None:
+            seen = set(self.roots)
+            work = list(seen)
+            while work:
+                for d in self.deps.get(work.pop(), ()):
+                    if d not in seen:
+                        seen.add(d)
+                        work.append(d)
+            self._live = seen
+        return self._live
 
     # -- walk ---------------------------------------------------------------------
     def run(self):
@@ -117,8 +159,11 @@ class Analysis:
                     sym.removable = it.name != 'main' and it.name not in self.keep
                 sym.decl.append(it)
                 sym.refs.append(it)
+                self._refs[id(it)] = sym
                 if it.name == 'main' and it.body is not None:
                     self.has_main = True
+                if (it.name == 'main' or it.name in self.keep) and it.body is not None:
+                    self.has_entry = True
         for it in self.tu.items:
             self.external(it)
         for sd in self.interface_types:
@@ -191,36 +236,59 @@ class Analysis:
             if x is not None:
                 self.expr(x)
 
-    def declaration(self, d, is_global=False):
+    def declaration(self, d, is_global=False, in_list=True):
+        """in_list: the declaration stands in a statement list, where remove_dead can delete
+        it (a for-init or a bare if-branch declaration it cannot)."""
         quals = [q for q in d.type.quals if isinstance(q, str)]
         interface = is_global and bool(INTERFACE & set(quals))
-        self.type_spec(d.type, interface)
+        saved = self.owner
+        syms = []
         for dc in d.decls:
-            for x in dc.dims:
-                if x is not None:
-                    self.expr(x)
-            pure = True
-            if dc.init is not None:
-                self.expr(dc.init)
-                pure = not self.has_side_effects(dc.init)
+            pure = dc.init is None or not self.has_side_effects(dc.init)
             s = Symbol(dc.name, 'var', func=self.cur_func, decl=d, quals=quals)
             s.pure_init = pure
-            self.declare(s, dc)
             if is_global:
                 lay = layout_names(d.type.quals)
                 storage = STORAGE & set(quals)
                 if dc.name in self.keep or is_reserved(dc.name):
                     s.renamable = False
                 elif storage & INTERFACE:
-                    s.renamable = 'location' in lay
+                    s.renamable = 'location' in lay or (
+                        self.rename_bound and 'binding' in lay and storage == {'uniform'})
                 s.removable = pure and (not storage or storage == {'shared'} or (
                     storage == {'uniform'} and not (lay & {'location', 'binding'})))
                 if dc.name in self.keep or is_reserved(dc.name):
                     s.removable = False
             else:
-                s.removable = pure
+                s.removable = pure and in_list
+            syms.append(s)
+        # a declaration that can go takes its type's and initializers' uses with it
+        can_go = [s.removable and (self.has_entry or s.func is not None) for s in syms]
+        collector = _Collector()
+        self.owner = collector if syms and all(can_go) else saved
+        self.type_spec(d.type, interface)
+        for dc, s, go in zip(d.decls, syms, can_go):
+            self.owner = s if go else saved
+            for x in dc.dims:
+                if x is not None:
+                    self.expr(x)
+            if dc.init is not None:
+                self.expr(dc.init)
+            self.declare(s, dc)
+            if go:
+                self.deps.setdefault(s, set()).update(self.deps.get(collector, ()))
+        self.deps.pop(collector, None)
+        self.owner = saved
 
     def function(self, f):
+        fsym = self.globals[f.name]
+        saved = self.owner
+        if self.has_entry and fsym.removable:
+            self.owner = fsym
+        self.function_body(f)
+        self.owner = saved
+
+    def function_body(self, f):
         self.type_spec(f.ret)
         self.cur_func = f
         self.func_globals[f] = set()
@@ -236,7 +304,7 @@ class Analysis:
                 self.declare(s, p)
         if f.body is not None:
             for st in f.body.stmts:
-                self.stmt(st)
+                self.stmt(st, True)
         self.scopes.pop()
         self.cur_func = None
 
@@ -245,14 +313,14 @@ class Analysis:
         self.stmt(st)
         self.scopes.pop()
 
-    def stmt(self, st):
+    def stmt(self, st, in_list=False):
         if isinstance(st, Compound):
             self.scopes.append({})
             for x in st.stmts:
-                self.stmt(x)
+                self.stmt(x, True)
             self.scopes.pop()
         elif isinstance(st, DeclStmt):
-            self.declaration(st.decl)
+            self.declaration(st.decl, in_list=in_list)
         elif isinstance(st, ExprStmt):
             if st.expr is not None:
                 self.expr(st.expr)
@@ -326,6 +394,70 @@ class Analysis:
             raise TypeError('cannot analyse %r' % (e,))
 
     # -- purity --------------------------------------------------------------------
+    def _ref_map(self):
+        return self._refs
+
+    def pure_function(self, sym):
+        """A user function whose call has no effect beyond its value: every overload has a
+        body, no out/inout parameter, writes no global or built-in variable, has no discard
+        and calls only pure functions (GLSL has no recursion, so this terminates)."""
+        cache = self.__dict__.setdefault('_pure', {})
+        if sym in cache:
+            return cache[sym]
+        cache[sym] = False            # while deciding (a cycle would be an error anyway)
+        refs = self._ref_map()
+        ok = True
+        for f in sym.decl:
+            if f.body is None and len(sym.decl) > 1:
+                continue              # a prototype of a defined overload
+            if f.body is None or any(set(p.type.quals) & {'out', 'inout'} for p in f.params):
+                ok = False
+                break
+            for n in _walk(f.body):
+                targets = []
+                if isinstance(n, Assign):
+                    targets.append(n.l)
+                elif isinstance(n, (Unary, Postfix)) and n.op in ('++', '--'):
+                    targets.append(n.e)
+                elif isinstance(n, Jump) and n.kind == 'discard':
+                    ok = False
+                elif isinstance(n, Call) and isinstance(n.fn, Ident):
+                    callee = refs.get(id(n.fn))
+                    if callee is not None and callee.kind == 'func':
+                        ok = ok and self.pure_function(callee)
+                    elif n.fn.name in IMPURE_FUNCTIONS or n.fn.name not in BUILTIN_FUNCTIONS:
+                        ok = False
+                    elif n.fn.name in ('modf', 'frexp', 'uaddCarry', 'usubBorrow',
+                                       'umulExtended', 'imulExtended'):
+                        targets.extend(n.args)
+                for t in targets:
+                    while isinstance(t, (Field, Index)):
+                        t = t.e
+                    ts = refs.get(id(t)) if isinstance(t, Ident) else None
+                    if ts is None or ts.func is None:
+                        ok = False        # a global, a built-in output or something unknown
+                if not ok:
+                    break
+            if not ok:
+                break
+        cache[sym] = ok
+        return ok
+
+    def function_reads(self, sym):
+        """Names of the global variables a user function reads, also through its callees."""
+        out, seen, work = set(), {sym}, [sym]
+        while work:
+            f = work.pop()
+            for fd in f.decl:
+                for g in self.func_globals.get(fd, ()):
+                    if g.kind == 'func':
+                        if g not in seen:
+                            seen.add(g)
+                            work.append(g)
+                    else:
+                        out.add(g.name)
+        return out
+
     def has_side_effects(self, e):
         if isinstance(e, (Assign,)):
             return True
@@ -347,8 +479,11 @@ class Analysis:
             elif isinstance(e.fn, Ident):
                 n = e.fn.name
                 sym = self.lookup(n)
-                if sym is not None or n not in BUILTIN_FUNCTIONS or n in IMPURE_FUNCTIONS:
-                    return True     # user functions may write out/inout or globals
+                if sym is not None and sym.kind == 'func':
+                    if not self.pure_function(sym):
+                        return True     # it may write out/inout arguments or globals
+                elif sym is not None or n not in BUILTIN_FUNCTIONS or n in IMPURE_FUNCTIONS:
+                    return True
             else:
                 if self.has_side_effects(e.fn):
                     return True

@@ -1,6 +1,8 @@
 """AST rewrites: literal shortening, constructor shortening, dead-code
 removal, declaration merging, prototype parameter names."""
-from decimal import Decimal
+import struct
+from decimal import Decimal, localcontext
+from fractions import Fraction
 
 from .analyse import Analysis
 from .glsl_names import FLOAT_CTORS, VEC_CTORS
@@ -28,7 +30,10 @@ def shortest_float(d):
     """Shortest GLSL spelling of the non-negative Decimal d, exactly equal."""
     if d == 0:
         return '0.'
-    _, digits, exp = d.normalize().as_tuple()
+    with localcontext() as ctx:
+        # exact: the lexer bounds a literal to 1000 digits and exponents to a few hundred
+        ctx.prec, ctx.Emax, ctx.Emin = 2000, 10 ** 6, -10 ** 6
+        _, digits, exp = d.normalize().as_tuple()
     s = ''.join(map(str, digits))
     if exp >= 0:
         pos = s + '0' * exp + '.'
@@ -37,6 +42,69 @@ def shortest_float(d):
         pos = s[:k] + '.' + s[k:] if k > 0 else '.' + '0' * (-k) + s
     sci = '%se%d' % (s, exp)
     return sci if len(sci) < len(pos) else pos
+
+
+def _f32_bits(x):
+    return struct.unpack('<I', struct.pack('<f', x))[0]
+
+
+def _f32_from_bits(b):
+    return struct.unpack('<f', struct.pack('<I', b))[0]
+
+
+def float32_of(q):
+    """The float32 a literal of exact value q (a Fraction) denotes, if every compiler agrees
+    on it: the correctly rounded value (as strtof gives it) equals the value through a double
+    (strtod, then a cast), and q is not halfway between two floats. None otherwise, and for
+    zero, subnormals, overflow."""
+    try:
+        y = struct.unpack('<f', struct.pack('<f', float(q)))[0]
+    except (OverflowError, struct.error):
+        return None
+    if y == 0 or abs(y) < 2.0 ** -126 or y != y or abs(y) == float('inf'):
+        return None
+    b = _f32_bits(abs(y))
+    if b + 1 >= 0x7f800000:
+        return None
+    up, down = Fraction(_f32_from_bits(b + 1)), Fraction(_f32_from_bits(b - 1))
+    a = abs(q)
+    fy = Fraction(abs(y))
+    # strictly nearer to y than to either neighbour: direct rounding gives y as well
+    if not (abs(a - fy) < abs(a - up) and abs(a - fy) < abs(a - down)):
+        return None
+    return y
+
+
+def shortest_float32(text):
+    """The shortest spelling of a float (not double) literal that denotes the same float32
+    for every compiler (see float32_of), or None to keep the exact decimal."""
+    d, suffix = float_value(text)
+    if suffix:
+        return None
+    q = Fraction(d)
+    y = float32_of(q)
+    if y is None:
+        return None
+    with localcontext() as ctx:
+        ctx.prec = 60
+        exact = Decimal(abs(y))
+        best = None
+        for digits in range(1, 10):
+            ctx.prec = digits
+            base = +exact                  # rounded to `digits` significant digits
+            step = Decimal(1).scaleb(base.adjusted() - digits + 1)
+            for cand in (base, base - step, base + step):
+                if cand <= 0:
+                    continue
+                # the cheap test (through a double) first, the exact one only if it passes
+                if struct.unpack('<f', struct.pack('<f', float(cand)))[0] == abs(y) and \
+                        float32_of(Fraction(cand)) == abs(y):
+                    text_c = shortest_float(cand)
+                    if best is None or len(text_c) < len(best):
+                        best = text_c
+            if best is not None:
+                return best
+    return None
 
 
 def is_float_literal(text):
@@ -73,7 +141,9 @@ def shorten_number(text):
         return text
     if is_float_literal(text):
         d, suffix = float_value(text)
-        return shortest_float(d) + suffix
+        exact = shortest_float(d) + suffix
+        short = shortest_float32(text)
+        return short if short is not None and len(short) < len(exact) else exact
     v, unsigned = int_value(text)
     u = 'u' if unsigned else ''
     cands = ['0x%x%s' % (v, u)]
@@ -144,17 +214,20 @@ def remove_dead(tu, keep=()):
     removed = 0
     while True:
         a = Analysis(tu, keep)
+        live = a.live()
         dead = set()
         for s in a.symbols:
+            if s in live:
+                continue
             if s.kind == 'func':
-                if a.has_main and s.removable and s.uses == 0:
+                if a.has_entry and s.removable:
                     for f in s.decl:
                         dead.add(id(f))
-            elif s.kind == 'var' and s.uses == 0 and s.removable:
-                if s.func is None and not a.has_main:
+            elif s.kind == 'var' and s.removable:
+                if s.func is None and not a.has_entry:
                     continue
                 dead.add(id(s.refs[0]))
-            elif s.kind == 'struct' and s.uses == 0 and s.renamable and a.has_main:
+            elif s.kind == 'struct' and s.renamable and a.has_entry:
                 dead.add(id(s.sd))
         count = 0
         before = len(tu.items)
@@ -243,8 +316,22 @@ def drop_prototype_names(tu):
 
 
 def rewrite(tu, keep=(), stats=None):
+    from .simplify import fold_constants, inline_constants, inline_single_use
     stats = stats if stats is not None else {}
     stats['dead'] = remove_dead(tu, keep)
+    for k in ('constants', 'folded', 'inlined'):
+        stats[k] = 0
+    for _ in range(8):            # each rewrite can open the way for another; few rounds do
+        c = inline_constants(tu, keep)
+        f = fold_constants(tu, keep)
+        i = inline_single_use(tu, keep)
+        d = remove_dead(tu, keep)
+        stats['constants'] += c
+        stats['folded'] += f
+        stats['inlined'] += i
+        stats['dead'] += d
+        if not (c or f or i or d):
+            break
     stats['literals'] = shorten_literals(tu)
     stats['constructors'] = shorten_constructors(tu)
     stats['merged'] = merge_declarations(tu)
