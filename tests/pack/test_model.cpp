@@ -21,25 +21,56 @@ Bytes synth_x86(uint32_t n, uint32_t seed)
     std::mt19937 rng(seed);
     Bytes b;
     auto rel = [&](uint32_t ip_after) {
-        uint32_t t = rng() % 4 == 0 ? rng() : rng() % (n + 64);  // mostly in range
+        uint32_t t = rng() % 4 == 0 ? rng() : rng() % (n + 64); // mostly in range
         uint32_t r = t - ip_after;
         for (int i = 0; i < 4; i++) b.push_back((uint8_t)(r >> (8 * i)));
     };
     while (b.size() + 8 < n) {
         switch (rng() % 10) {
-        case 0: b.push_back(0xE8); rel((uint32_t)b.size() + 4); break;             // call rel32
-        case 1: b.push_back(0xE9); rel((uint32_t)b.size() + 4); break;             // jmp rel32
-        case 2: b.push_back(0x0F); b.push_back((uint8_t)(0x80 + rng() % 16)); rel((uint32_t)b.size() + 4); break;  // jcc rel32
-        case 3: b.push_back((uint8_t)(0x70 + rng() % 16)); b.push_back((uint8_t)rng()); break;  // jcc rel8
-        case 4: b.push_back(0xEB); b.push_back((uint8_t)rng()); break;             // jmp rel8
-        case 5: b.push_back(0xFF); b.push_back(0x15); for (int i = 0; i < 4; i++) b.push_back((uint8_t)rng()); break;  // call [abs]
-        case 6: b.push_back(0xFF); b.push_back((uint8_t)(0xD0 + rng() % 8)); break;  // call reg
+        case 0:
+            b.push_back(0xE8);
+            rel((uint32_t)b.size() + 4);
+            break; // call rel32
+        case 1:
+            b.push_back(0xE9);
+            rel((uint32_t)b.size() + 4);
+            break; // jmp rel32
+        case 2:
+            b.push_back(0x0F);
+            b.push_back((uint8_t)(0x80 + rng() % 16));
+            rel((uint32_t)b.size() + 4);
+            break; // jcc rel32
+        case 3:
+            b.push_back((uint8_t)(0x70 + rng() % 16));
+            b.push_back((uint8_t)rng());
+            break; // jcc rel8
+        case 4:
+            b.push_back(0xEB);
+            b.push_back((uint8_t)rng());
+            break; // jmp rel8
+        case 5:
+            b.push_back(0xFF);
+            b.push_back(0x15);
+            for (int i = 0; i < 4; i++) b.push_back((uint8_t)rng());
+            break; // call [abs]
+        case 6:
+            b.push_back(0xFF);
+            b.push_back((uint8_t)(0xD0 + rng() % 8));
+            break; // call reg
         case 7: b.push_back(0xC3); break;
-        case 8: b.push_back(0x8B); b.push_back(0x45); b.push_back((uint8_t)(rng() % 32 * 4)); break;
-        default: b.push_back(0x55); b.push_back(0x89); b.push_back(0xE5); break;
+        case 8:
+            b.push_back(0x8B);
+            b.push_back(0x45);
+            b.push_back((uint8_t)(rng() % 32 * 4));
+            break;
+        default:
+            b.push_back(0x55);
+            b.push_back(0x89);
+            b.push_back(0xE5);
+            break;
         }
     }
-    while (b.size() < n) b.push_back(0xE8);  // truncated operands at the end
+    while (b.size() < n) b.push_back(0xE8); // truncated operands at the end
     return b;
 }
 
@@ -51,18 +82,19 @@ std::vector<std::pair<std::string, Bytes>> corpus()
     c.push_back({"zeros", Bytes(20000, 0)});
     std::mt19937 rng(1);
     Bytes r(8000);
-    for (auto &x : r) x = (uint8_t)rng();
+    for (auto& x : r) x = (uint8_t)rng();
     c.push_back({"random", r});
     std::string t;
     for (int i = 0; t.size() < 12000; i++)
-        t += "The packer compresses the intro; line " + std::to_string(i * 7 % 113) + " of the text.\n";
+        t += "The packer compresses the intro; line " + std::to_string(i * 7 % 113) +
+             " of the text.\n";
     c.push_back({"text", Bytes(t.begin(), t.end())});
     c.push_back({"pe", Bytes(pack_stub_bin, pack_stub_bin + sizeof pack_stub_bin)});
     c.push_back({"x86", synth_x86(30000, 7)});
     return c;
 }
 
-void roundtrip(const Bytes &in, bool code, bool x86)
+void roundtrip(const Bytes& in, bool code, bool x86)
 {
     Bytes s = in;
     if (x86) pk_x86(s.data(), (uint32_t)s.size(), 0x1000, (uint32_t)s.size() + 0x1000, 0);
@@ -74,7 +106,8 @@ void roundtrip(const Bytes &in, bool code, bool x86)
         parts.push_back({(uint32_t)s.size() - (uint32_t)s.size() / 3, pk::default_cfg(!code)});
         parts[1].cfg.mix[1] = 0xFF;
         parts[1].cfg.xmask = 0x5;
-    } else parts.push_back({(uint32_t)s.size(), pk::default_cfg(code)});
+    } else
+        parts.push_back({(uint32_t)s.size(), pk::default_cfg(code)});
     std::vector<float> cost;
     Bytes comp = pk::encode(s.data(), parts, tb, &cost);
     Bytes back = pk::decode(comp.data(), comp.size(), parts, tb);
@@ -87,11 +120,11 @@ void roundtrip(const Bytes &in, bool code, bool x86)
     EXPECT_GE((double)comp.size() + 8, bits / 8 * 0.98);
 }
 
-}  // namespace
+} // namespace
 
 TEST(PackModel, CorpusRoundTrip)
 {
-    for (auto &e : corpus()) {
+    for (auto& e : corpus()) {
         SCOPED_TRACE(e.first);
         roundtrip(e.second, e.first == "x86" || e.first == "pe", false);
     }
@@ -99,7 +132,7 @@ TEST(PackModel, CorpusRoundTrip)
 
 TEST(PackModel, CorpusRoundTripX86Filter)
 {
-    for (auto &e : corpus()) {
+    for (auto& e : corpus()) {
         SCOPED_TRACE(e.first);
         roundtrip(e.second, true, true);
     }
@@ -108,7 +141,7 @@ TEST(PackModel, CorpusRoundTripX86Filter)
 TEST(PackModel, Compresses)
 {
     auto c = corpus();
-    for (auto &e : c) {
+    for (auto& e : c) {
         if (e.first != "zeros" && e.first != "text") continue;
         std::vector<pk::Part> parts{{(uint32_t)e.second.size(), pk::default_cfg(false)}};
         Bytes comp = pk::encode(e.second.data(), parts, 18);
@@ -133,21 +166,26 @@ TEST(PackX86Filter, RandomSymmetry)
     std::mt19937 rng(12345);
     auto t0 = std::chrono::steady_clock::now();
     int iters = 0;
-    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 2.0 && iters < 20000) {
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 2.0 &&
+           iters < 20000) {
         uint32_t n = rng() % 600;
         Bytes b(n);
         int kind = rng() % 3;
-        for (auto &x : b) {
+        for (auto& x : b) {
             uint32_t r = rng();
             // dense opcodes so that overlapping and truncated forms occur
-            x = kind == 0 ? (uint8_t)r : (r % 4 == 0 ? 0xE8 : r % 4 == 1 ? 0x0F : r % 4 == 2 ? (uint8_t)(0x80 + r % 16) : (uint8_t)(r >> 8));
+            x = kind == 0 ? (uint8_t)r
+                          : (r % 4 == 0   ? 0xE8
+                             : r % 4 == 1 ? 0x0F
+                             : r % 4 == 2 ? (uint8_t)(0x80 + r % 16)
+                                          : (uint8_t)(r >> 8));
         }
         uint32_t rva = rng() % 3 == 0 ? rng() : rng() % 0x10000;
-        uint32_t N = (rng() % 2 ? rva + n + rng() % 0x10000 : rng()) & 0x7FFFFFFF;
+        uint32_t image_size = (rng() % 2 ? rva + n + rng() % 0x10000 : rng()) & 0x7FFFFFFF;
         Bytes f = b;
-        pk_x86(f.data(), n, rva, N, 0);
-        pk_x86(f.data(), n, rva, N, 1);
-        ASSERT_EQ(f, b) << "iteration " << iters << " rva " << rva << " N " << N;
+        pk_x86(f.data(), n, rva, image_size, 0);
+        pk_x86(f.data(), n, rva, image_size, 1);
+        ASSERT_EQ(f, b) << "iteration " << iters << " rva " << rva << " image_size " << image_size;
         iters++;
     }
     EXPECT_GT(iters, 100);

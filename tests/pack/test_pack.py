@@ -1,22 +1,30 @@
-"""Tests of build/pack: --model-only round trips, refusal of bad inputs, and
-packed fixtures that must behave like the unpacked ones under 32-bit Wine and
-pass pefile without warnings.
+"""Tests of build/pack: --model-only round trips, refusal of bad inputs, the
+packed output (pefile without warnings, report, JSON sidecar), and packed
+fixtures that must behave like the unpacked ones under 32-bit Wine.
 
+CTest runs two groups (tests/pack/pack.cmake): pack_cli (ModelOnly, BadInputs,
+PackedOutput) and pack_wine (WineFixtures, StubCorpus).
 Environment: PACK_BIN (default build/pack), PACK_FIXTURES (default
-build/pack_fixtures, holding fixture.exe/.map and fixture_big.exe/.map).
+build/pack_fixtures, holding fixture.exe/.map and fixture_big.exe/.map),
+PACK_BUILD_DIR (the build folder whose CTest Wine fixture, build/wine, the
+Wine tests use; without it they start a private Xvfb and prefix).
 """
+import json
 import os
 import random
 import re
 import shutil
 import struct
 import subprocess
+import sys
 import tempfile
 import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 PACK = os.environ.get("PACK_BIN", os.path.join(ROOT, "build", "pack"))
 FIXTURES = os.environ.get("PACK_FIXTURES", os.path.join(ROOT, "build", "pack_fixtures"))
+sys.path.insert(0, os.path.join(ROOT, "tests", "wine"))
+import wine_fixture  # noqa: E402
 FIXTURE_NAMES = ["fixture", "fixture_big"]
 
 
@@ -201,79 +209,85 @@ class BadInputs(unittest.TestCase):
         self.refused("ordinal.exe", patched(self.exe, [(off, "<I", 0x80120000)]), r"ordinal")
 
 
-def wine_available():
-    return shutil.which("wine") is not None and shutil.which("wineboot") is not None
+class WineSession:
+    """The CTest Wine fixture's prefix and display (PACK_BUILD_DIR/wine), or, run by hand, a
+    private Xvfb and prefix made the same way (tests/wine/wine_fixture.py)."""
 
+    def __init__(self):
+        assert shutil.which("wine") and shutil.which("wineboot"), "wine is not installed"
+        build = os.environ.get("PACK_BUILD_DIR")
+        if build and os.path.exists(os.path.join(wine_fixture.state_dir(build), "display")):
+            self.build, self.owned = build, False
+        else:
+            self.build, self.owned = tempfile.mkdtemp(prefix="pack-wine-"), True
+            wine_fixture.setup(self.build)
+        self.env = wine_fixture.wine_env(self.build)
 
-def make_wine_env(tmp):
-    """A private 32-bit prefix under `tmp` (console fixtures need no display)."""
-    env = dict(os.environ)
-    env["WINEPREFIX"] = os.path.join(tmp, "prefix")
-    env["WINEARCH"] = "win32"
-    env["WINEDEBUG"] = "-all"
-    env.pop("DISPLAY", None)
-    subprocess.run(["wineboot", "-i"], env=env, capture_output=True, timeout=300)
-    return env
+    def close(self):
+        if self.owned:
+            wine_fixture.cleanup(self.build)
+            shutil.rmtree(self.build, ignore_errors=True)
 
-
-class WineRuns:
-    """Mixin: cls.env from make_wine_env (or None), cls.tmp removed at the end."""
-
-    @classmethod
-    def tearDownClass(cls):
-        if cls.env:
-            subprocess.run(["wineserver", "-k"], env=cls.env, capture_output=True, timeout=60)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def wine(self, exe):
-        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=120)
+    def run(self, exe, timeout=120):
+        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=timeout)
         return r.returncode, r.stdout
 
 
-class PackedFixtures(WineRuns, unittest.TestCase):
-    """Pack the fixtures, run packed and unpacked under one private Wine prefix."""
+class WineRuns:
+    """Mixin: cls.wine_session (a WineSession), cls.tmp removed at the end."""
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.wine_session.close()
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def wine(self, exe):
+        return self.wine_session.run(exe)
+
+
+def pack_fixtures(tmp):
+    """Both fixtures packed with their map, report and JSON sidecar: name -> (result, out,
+    report, json)."""
+    results = {}
+    for name in FIXTURE_NAMES:
+        out = os.path.join(tmp, name + ".packed.exe")
+        rep = out + ".report.txt"
+        js = out + ".pack.json"
+        # the small fixture with the default model, the big one with a short search
+        extra = ["--fast"] if name == "fixture" else ["--search", "4"]
+        r = run_pack(fixture(name), "-o", out, "--map", fixture(name, ".map"), "--report", rep,
+                     "--json", js, *extra)
+        results[name] = (r, out, rep, js)
+    return results
+
+
+class PackedOutput(unittest.TestCase):
+    """The packed fixtures as files: headline, pefile, report and JSON sidecar."""
 
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="pack-wine-")
-        cls.results = {}
-        for name in FIXTURE_NAMES:
-            out = os.path.join(cls.tmp, name + ".packed.exe")
-            rep = out + ".report.txt"
-            # the small fixture with the default model, the big one with a short search
-            extra = ["--fast"] if name == "fixture" else ["--search", "4"]
-            r = run_pack(fixture(name), "-o", out, "--map", fixture(name, ".map"), "--report", rep, *extra)
-            cls.results[name] = (r, out, rep)
-        cls.env = make_wine_env(cls.tmp) if wine_available() else None
+        cls.tmp = tempfile.mkdtemp(prefix="pack-out-")
+        cls.results = pack_fixtures(cls.tmp)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def test_pack_succeeds_and_headline(self):
         for name in FIXTURE_NAMES:
             with self.subTest(name=name):
-                r, out, rep = self.results[name]
+                r, out, rep, js = self.results[name]
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assertRegex(r.stdout, r"packed \d+ bytes, unpacked \d+ bytes; (xz raw x86 lzma1 9e \d+ bytes; "
                                            r"ratio [0-9.]+|xz not found)")
                 self.assertRegex(r.stdout, r"pack [0-9.]+s, depack [0-9.]+s")
                 self.assertLess(os.path.getsize(out), os.path.getsize(fixture(name)))
 
-    def test_same_behaviour_under_wine(self):
-        if not self.env:
-            self.skipTest("wine not installed")
-        for name in FIXTURE_NAMES:
-            with self.subTest(name=name):
-                r, out, rep = self.results[name]
-                self.assertEqual(r.returncode, 0, r.stderr)
-                rc0, out0 = self.wine(fixture(name))
-                rc1, out1 = self.wine(out)
-                self.assertIn(b"checksum", out0)
-                self.assertNotEqual(rc0, 0)
-                self.assertEqual((rc1, out1), (rc0, out0))
-
     def test_pefile_clean(self):
         import pefile
         for name in FIXTURE_NAMES:
             with self.subTest(name=name):
-                r, out, rep = self.results[name]
+                r, out, rep, js = self.results[name]
                 self.assertEqual(r.returncode, 0, r.stderr)
                 pe = pefile.PE(out)
                 pe.full_load()
@@ -322,7 +336,7 @@ class PackedFixtures(WineRuns, unittest.TestCase):
     def test_report(self):
         for name in FIXTURE_NAMES:
             with self.subTest(name=name):
-                r, out, rep = self.results[name]
+                r, out, rep, js = self.results[name]
                 self.assertEqual(r.returncode, 0, r.stderr)
                 with open(rep) as f:
                     text = f.read()
@@ -339,6 +353,54 @@ class PackedFixtures(WineRuns, unittest.TestCase):
                 self.assertGreater(per_sym, total * 0.8)
 
 
+    def test_json_sidecar(self):
+        for name in FIXTURE_NAMES:
+            with self.subTest(name=name):
+                r, out, rep, js = self.results[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with open(js) as f:
+                    j = json.load(f)
+                self.assertEqual(j["packed_bytes"], os.path.getsize(out))
+                self.assertEqual(j["unpacked_bytes"], os.path.getsize(fixture(name)))
+                p = j["parts"]
+                # the file is its parts: only alignment gaps of a few bytes between them
+                raw = p["headers"] + p["stub_stage1"] + p["import_table"] + p["stub_stage2"] + \
+                    j["stream_bytes"] + p["padding"]
+                self.assertGreaterEqual(j["packed_bytes"] - raw, 0)
+                self.assertLess(j["packed_bytes"] - raw, 16)
+                coded = p["segment_table"] + p["code"] + p["data"] + p["import_names"]
+                self.assertLess(abs(coded - j["stream_bytes"]), 8 + 0.002 * coded)
+                # the symbols are the report's, figure for figure
+                with open(rep) as f:
+                    text = f.read()
+                rows = re.findall(r"^\s+([0-9.]+)\s+(\d+)\s+[0-9.]+\s+(0x[0-9a-f]{8}) ", text, re.M)
+                self.assertGreater(len(rows), 10)
+                self.assertEqual(sorted((float(a), int(b), c) for a, b, c in rows),
+                                 sorted((e["packed"], e["size"], e["address"]) for e in j["symbols"]))
+                self.assertTrue(any(e["name"].startswith("entry@0") for e in j["symbols"]))
+
+
+class WineFixtures(WineRuns, unittest.TestCase):
+    """Pack the fixtures, run packed and unpacked under one Wine prefix."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-wine-")
+        cls.results = pack_fixtures(cls.tmp)
+        cls.wine_session = WineSession()
+
+    def test_same_behaviour_under_wine(self):
+        for name in FIXTURE_NAMES:
+            with self.subTest(name=name):
+                r, out, rep, js = self.results[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                rc0, out0 = self.wine(fixture(name))
+                rc1, out1 = self.wine(out)
+                self.assertIn(b"checksum", out0)
+                self.assertNotEqual(rc0, 0)
+                self.assertEqual((rc1, out1), (rc0, out0))
+
+
 class StubCorpus(WineRuns, unittest.TestCase):
     """Stage 2 (stage2.asm) is a hand translation of model.h's decoder: pack
     encodes and verifies with model.h, so any divergence of the asm shows up
@@ -353,9 +415,6 @@ class StubCorpus(WineRuns, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="pack-corpus-")
-        cls.env = None
-        if not wine_available():
-            return
         with open(fixture("fixture_big"), "rb") as f:
             exe = f.read()
         # ftab starts with V(0..3) = -7, -6.484375, -4.96875, -2.453125 (exact floats)
@@ -385,11 +444,9 @@ class StubCorpus(WineRuns, unittest.TestCase):
                 out = os.path.join(cls.tmp, f"{kind}.{mode}.packed.exe")
                 r = run_pack(src, "-o", out, *extra)
                 cls.cases.append((kind, mode, src, out, r))
-        cls.env = make_wine_env(cls.tmp)
+        cls.wine_session = WineSession()
 
     def test_stub_decodes_corpus_under_wine(self):
-        if not self.env:
-            self.skipTest("wine not installed")
         self.assertEqual(len(self.cases), 2 * len(self.KINDS))
         for kind, mode, src, out, r in self.cases:
             with self.subTest(kind=kind, mode=mode):

@@ -7,7 +7,9 @@ change that moved the bytes.
 Shader figures: raw = source with includes resolved; embedded = the text the ship exe carries
 (minified); compressed = xz -9e raw LZMA1 of the embedded text; packed = the packer's own model
 on the same text (`pack --model-only`, data bytes without its few bytes of model config).
-Exe figures: sections of the unpacked exe, and the packer report's parts of build/intro.exe."""
+Exe figures: sections of the unpacked exe, and the packer's parts of build/intro.exe from its
+JSON sidecar (build/intro.exe.pack.json, written by intro_pack() in tools/pack/pack.cmake)."""
+import json
 import lzma
 import os
 import re
@@ -51,11 +53,20 @@ def packed_size(pack, data):
     return int(re.search(r"compressed (\d+) bytes", out).group(1))
 
 
-REPORT_PARTS = {  # pack report line prefix -> ledger key
-    "headers (file)": "pack.headers", "stub stage 1": "pack.stub_stage1", "stub stage 2": "pack.stub_stage2",
-    "kernel32 import table": "pack.import_table", "code (compressed)": "pack.code",
-    "data (compressed)": "pack.data", "import names": "pack.import_names",
+PACK_PARTS = {  # part in the packer's JSON sidecar -> ledger key
+    "headers": "pack.headers", "stub_stage1": "pack.stub_stage1", "stub_stage2": "pack.stub_stage2",
+    "import_table": "pack.import_table", "code": "pack.code", "data": "pack.data",
+    "import_names": "pack.import_names",
 }
+
+
+def pack_figures(build):
+    """The packer's JSON sidecar of build/intro.exe, or None before the first pack."""
+    path = os.path.join(build, "intro.exe.pack.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
 
 
 def measure(build):
@@ -73,13 +84,10 @@ def measure(build):
         entries.append((f"exe.section.{kind}", size))
     with open(unpacked, "rb") as f:
         entries.append(("exe.unpacked_lzma_bytes", lzma_raw(f.read())))
-    report = os.path.join(build, "intro.exe.report.txt")
-    if os.path.exists(report):
-        for line in open(report):
-            for prefix, key in REPORT_PARTS.items():
-                if line.startswith(prefix):
-                    value = re.findall(r"\s(\d+(?:\.\d+)?)", line[len(prefix):])[0]  # first figure
-                    entries.append((key, round(float(value))))
+    figures = pack_figures(build)
+    if figures:
+        for part, key in PACK_PARTS.items():
+            entries.append((key, round(figures["parts"][part])))
     pack = os.path.join(build, "pack")
     header = os.path.join(build, "win32", "gen-intro-unpacked", "shaders.h")
     shaders = header_strings(header) if os.path.exists(header) else {}

@@ -19,7 +19,7 @@ struct Part {
     PkCfg cfg;
 };
 
-inline std::vector<uint8_t> cfg_bytes(const PkCfg &c)
+inline std::vector<uint8_t> cfg_bytes(const PkCfg& c)
 {
     std::vector<uint8_t> v;
     v.push_back(c.n);
@@ -58,10 +58,10 @@ inline PkCfg default_cfg(bool code)
 {
     PkCfg c;
     memset(&c, 0, sizeof c);
-    static const uint8_t mc[] = {0x00, 0x01, 0x02, 0x04, 0x03, 0x08, 0xA0};
-    static const uint8_t md[] = {0x00, 0x01, 0x03, 0x02, 0x0C, 0x05, 0x07, 0xAA, 0x88};
-    const uint8_t *m = code ? mc : md;
-    c.n = code ? sizeof mc : sizeof md;
+    static const uint8_t CODE_MASKS[] = {0x00, 0x01, 0x02, 0x04, 0x03, 0x08, 0xA0};
+    static const uint8_t DATA_MASKS[] = {0x00, 0x01, 0x03, 0x02, 0x0C, 0x05, 0x07, 0xAA, 0x88};
+    const uint8_t* m = code ? CODE_MASKS : DATA_MASKS;
+    c.n = code ? sizeof CODE_MASKS : sizeof DATA_MASKS;
     for (int i = 0; i < c.n; i++) c.mask[i] = m[i];
     c.limit = code ? 14 : 10;
     c.lr = 31;
@@ -72,7 +72,7 @@ inline PkCfg default_cfg(bool code)
     return c;
 }
 
-static inline const float *cost_table()
+static inline const float* cost_table()
 {
     static float t[4097];
     static bool init = false;
@@ -85,18 +85,18 @@ static inline const float *cost_table()
 }
 
 // Encode the concatenated parts of data. cost (optional) gets bits per byte.
-inline std::vector<uint8_t> encode(const uint8_t *data, const std::vector<Part> &parts, uint32_t tbits,
-                                   std::vector<float> *cost = nullptr)
+inline std::vector<uint8_t> encode(const uint8_t* data, const std::vector<Part>& parts,
+                                   uint32_t tbits, std::vector<float>* cost = nullptr)
 {
     uint32_t total = 0;
-    for (auto &p : parts) total += p.len;
+    for (auto& p : parts) total += p.len;
     Mem mem(mem_size(tbits, total));
     PkModel m;
     pk_init(&m, mem.p.get(), tbits);
     std::vector<uint8_t> out(total + total / 2 + 64);
     PkEnc e;
     pk_enc_init(&e, out.data(), (uint32_t)out.size());
-    const float *ct = cost_table();
+    const float* ct = cost_table();
     if (cost) cost->assign(total, 0.0f);
     uint32_t pos = 0;
     for (size_t k = 0; k < parts.size(); k++) {
@@ -121,11 +121,11 @@ inline std::vector<uint8_t> encode(const uint8_t *data, const std::vector<Part> 
     return out;
 }
 
-inline std::vector<uint8_t> decode(const uint8_t *comp, size_t clen, const std::vector<Part> &parts,
+inline std::vector<uint8_t> decode(const uint8_t* comp, size_t clen, const std::vector<Part>& parts,
                                    uint32_t tbits)
 {
     uint32_t total = 0;
-    for (auto &p : parts) total += p.len;
+    for (auto& p : parts) total += p.len;
     Mem mem(mem_size(tbits, total));
     PkModel m;
     pk_init(&m, mem.p.get(), tbits);
@@ -141,12 +141,13 @@ inline std::vector<uint8_t> decode(const uint8_t *comp, size_t clen, const std::
 // Cost in bits of data[start, start+len) coded alone with cfg (history before
 // start is visible to the contexts, the tables start empty).
 struct Evaluator {
-    const uint8_t *data;
+    const uint8_t* data;
     uint32_t start, len, tbits;
     Mem mem;
-    Evaluator(const uint8_t *d, uint32_t s, uint32_t l, uint32_t tb)
-        : data(d), start(s), len(l), tbits(tb), mem(mem_size(tb, s + l)) {}
-    double operator()(const PkCfg &c)
+    Evaluator(const uint8_t* d, uint32_t s, uint32_t l, uint32_t tb)
+        : data(d), start(s), len(l), tbits(tb), mem(mem_size(tb, s + l))
+    {}
+    double operator()(const PkCfg& c)
     {
         memset(mem.p.get(), 0, mem_size(tbits, start + len));
         PkModel m;
@@ -154,7 +155,7 @@ struct Evaluator {
         memcpy(m.buf, data, start);
         m.pos = start;
         pk_part(&m, &c, 0);
-        const float *ct = cost_table();
+        const float* ct = cost_table();
         double bits = 0;
         for (uint32_t i = 0; i < len; i++) {
             int ch = data[start + i];
@@ -171,8 +172,8 @@ struct Evaluator {
 
 // Greedy search (Crinkler-style): add masks that help, drop masks that do not,
 // then coordinate descent on the parameters; stops at the time budget.
-inline PkCfg search(const uint8_t *data, uint32_t start, uint32_t len, PkCfg best, uint32_t tbits,
-                    double seconds, bool verbose, double *best_bits = nullptr)
+inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg best, uint32_t tbits,
+                    double seconds, bool verbose, double* best_bits = nullptr)
 {
     using clk = std::chrono::steady_clock;
     auto t0 = clk::now();
@@ -180,7 +181,7 @@ inline PkCfg search(const uint8_t *data, uint32_t start, uint32_t len, PkCfg bes
     Evaluator ev(data, start, len, tbits);
     double bc = ev(best);
     int evals = 1;
-    auto tryc = [&](const PkCfg &c) {
+    auto tryc = [&](const PkCfg& c) {
         double v = ev(c);
         evals++;
         if (v < bc - 0.5) {
@@ -192,41 +193,81 @@ inline PkCfg search(const uint8_t *data, uint32_t start, uint32_t len, PkCfg bes
     };
     double per_eval = elapsed();
     if (seconds > 0 && len > 0) {
-        // masks in an order that puts the likely useful ones first
+        // masks in an order that puts the likely useful ones FIRST_MASKS
         std::vector<uint8_t> cand;
-        static const uint8_t first[] = {0x01, 0x03, 0x07, 0x0F, 0x1F, 0x3F, 0x7F, 0xFF, 0x02, 0x04, 0x08,
-                                        0x05, 0x06, 0x0C, 0x0A, 0x09, 0x0B, 0x0D, 0x0E, 0x10, 0x11, 0x12,
-                                        0x18, 0x30, 0x88, 0x44, 0x22, 0x80, 0x40, 0x20, 0x00, 0x81, 0x83,
-                                        0x8F, 0xF0, 0xCC, 0x33, 0x55, 0xAA};
+        static const uint8_t FIRST_MASKS[] = {
+            0x01, 0x03, 0x07, 0x0F, 0x1F, 0x3F, 0x7F, 0xFF, 0x02, 0x04, 0x08, 0x05, 0x06,
+            0x0C, 0x0A, 0x09, 0x0B, 0x0D, 0x0E, 0x10, 0x11, 0x12, 0x18, 0x30, 0x88, 0x44,
+            0x22, 0x80, 0x40, 0x20, 0x00, 0x81, 0x83, 0x8F, 0xF0, 0xCC, 0x33, 0x55, 0xAA};
         bool seen[256] = {};
-        for (uint8_t x : first) { cand.push_back(x); seen[x] = true; }
+        for (uint8_t x : FIRST_MASKS) {
+            cand.push_back(x);
+            seen[x] = true;
+        }
         for (int i = 0; i < 256; i++) {
             int r = 0;
             for (int b = 0; b < 8; b++) r |= (i >> b & 1) << (7 - b);
-            if (!seen[r]) { cand.push_back((uint8_t)r); seen[r] = true; }
+            if (!seen[r]) {
+                cand.push_back((uint8_t)r);
+                seen[r] = true;
+            }
         }
         bool improved = true;
         for (int round = 0; improved && round < 3; round++) {
             improved = false;
             // parameters
-            static const uint8_t lims[] = {6, 10, 14, 20, 30, 45, 70, 127, 255};
-            static const uint8_t lrs[] = {3, 5, 8, 11, 14, 18, 24, 31, 40, 48};
-            static const uint8_t mixs[] = {0, 1, 2, 3, 4, 5};
-            static const uint8_t mms[] = {0, 4, 5, 6, 8, 12, 16};
-            for (uint8_t v : lims) { if (elapsed() > seconds) break; PkCfg c = best; c.limit = v; improved |= tryc(c); }
-            for (uint8_t v : lrs) { if (elapsed() > seconds) break; PkCfg c = best; c.lr = v; improved |= tryc(c); }
-            for (uint8_t v : mixs) { if (elapsed() > seconds) break; PkCfg c = best; c.mix[0] = v; improved |= tryc(c); }
-            for (uint8_t v : mixs) { if (elapsed() > seconds) break; PkCfg c = best; c.mix[1] = v; improved |= tryc(c); }
-            { PkCfg c = best; c.mix[1] = 0xFF; if (elapsed() < seconds) improved |= tryc(c); }
-            for (uint8_t v : mms) { if (elapsed() > seconds) break; PkCfg c = best; c.mml = v; improved |= tryc(c); }
+            static const uint8_t LIMITS[] = {6, 10, 14, 20, 30, 45, 70, 127, 255};
+            static const uint8_t RATES[] = {3, 5, 8, 11, 14, 18, 24, 31, 40, 48};
+            static const uint8_t MIX_SELECTORS[] = {0, 1, 2, 3, 4, 5};
+            static const uint8_t MATCH_LENGTHS[] = {0, 4, 5, 6, 8, 12, 16};
+            for (uint8_t v : LIMITS) {
+                if (elapsed() > seconds) break;
+                PkCfg c = best;
+                c.limit = v;
+                improved |= tryc(c);
+            }
+            for (uint8_t v : RATES) {
+                if (elapsed() > seconds) break;
+                PkCfg c = best;
+                c.lr = v;
+                improved |= tryc(c);
+            }
+            for (uint8_t v : MIX_SELECTORS) {
+                if (elapsed() > seconds) break;
+                PkCfg c = best;
+                c.mix[0] = v;
+                improved |= tryc(c);
+            }
+            for (uint8_t v : MIX_SELECTORS) {
+                if (elapsed() > seconds) break;
+                PkCfg c = best;
+                c.mix[1] = v;
+                improved |= tryc(c);
+            }
+            {
+                PkCfg c = best;
+                c.mix[1] = 0xFF;
+                if (elapsed() < seconds) improved |= tryc(c);
+            }
+            for (uint8_t v : MATCH_LENGTHS) {
+                if (elapsed() > seconds) break;
+                PkCfg c = best;
+                c.mml = v;
+                improved |= tryc(c);
+            }
             // drop
             for (int i = 0; i < best.n && elapsed() < seconds; i++) {
                 PkCfg c = best;
                 for (int j = i; j + 1 < c.n; j++) c.mask[j] = c.mask[j + 1];
-                auto drop = [i](uint16_t m) { return (uint16_t)((m & ((1u << i) - 1)) | ((m >> (i + 1)) << i)); };
+                auto drop = [i](uint16_t m) {
+                    return (uint16_t)((m & ((1u << i) - 1)) | ((m >> (i + 1)) << i));
+                };
                 c.xmask = drop(c.xmask);
                 c.n--;
-                if (tryc(c)) { improved = true; i--; }
+                if (tryc(c)) {
+                    improved = true;
+                    i--;
+                }
             }
             // models that see the x86 parser state
             for (int i = 0; i < best.n && elapsed() < seconds; i++) {
@@ -249,10 +290,10 @@ inline PkCfg search(const uint8_t *data, uint32_t start, uint32_t len, PkCfg bes
         }
     }
     if (verbose)
-        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs (%.3fs each): %.0f bytes\n", len, evals,
-                elapsed(), per_eval, bc / 8);
+        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs (%.3fs each): %.0f bytes\n", len,
+                evals, elapsed(), per_eval, bc / 8);
     if (best_bits) *best_bits = bc;
     return best;
 }
 
-}  // namespace pk
+} // namespace pk

@@ -4,9 +4,9 @@
  * the tests) compile it; the packed exe's decoder is stage2.asm, a hand
  * translation of the decoder half of this file that must make bit-identical
  * predictions (README: "Stage 2 in assembly").  Any change to the decoder
- * side here must be made there too; the Wine tests (pack.python:
- * PackedFixtures, StubCorpus; wine_*) run the real stub on packed files.
- * pk_op1, pk_op2 and the squash knots are copied into the stub by pack.
+ * side here must be made there too; the Wine tests (pack_wine:
+ * WineFixtures, StubCorpus; wine_*) run the real stub on packed files.
+ * PK_OP1, PK_OP2 and the squash knots are copied into the stub by pack.
  *
  * Pieces:
  *   - x86 filter: E8/E9/0F8x rel32 -> absolute RVA (interval rotation, so it
@@ -37,29 +37,32 @@ extern "C" {
 #define PK_API static __attribute__((unused))
 #endif
 
-#define PK_MAXM 16            /* context models per part */
-#define PK_NIN (PK_MAXM + 2)  /* + match + bias */
+#define PK_MAXM    16            /* context models per part */
+#define PK_NIN     (PK_MAXM + 2) /* + match + bias */
 #define PK_MIXSETS 256
-#define PK_MTBITS 18          /* match-model hash table: 2^18 positions */
+#define PK_MTBITS  18 /* match-model hash table: 2^18 positions */
 
 typedef struct {
-    uint8_t n;                /* number of context models */
-    uint8_t mask[PK_MAXM];    /* bit k: byte at distance k+1 is in the context */
-    uint8_t limit;            /* counter adaptation limit (n saturates here), 1..255 */
-    uint8_t lr;               /* mixer learning rate, 1..48 */
-    uint8_t mix[2];           /* mixer context selectors; mix[1]==0xFF: one mixer */
-    uint8_t mml;              /* match min length (0: no match model) */
-    uint16_t xmask;           /* bit i: model i also sees the x86 parser state */
+    uint8_t n;             /* number of context models */
+    uint8_t mask[PK_MAXM]; /* bit k: byte at distance k+1 is in the context */
+    uint8_t limit;         /* counter adaptation limit (n saturates here), 1..255 */
+    uint8_t lr;            /* mixer learning rate, 1..48 */
+    uint8_t mix[2];        /* mixer context selectors; mix[1]==0xFF: one mixer */
+    uint8_t mml;           /* match min length (0: no match model) */
+    uint16_t xmask;        /* bit i: model i also sees the x86 parser state */
 } PkCfg;
 
 /* Serialized: n, mask[n], limit, lr, mix0, mix1, mml, xmask (2). Returns bytes used. */
-PK_API int pk_cfg_parse(PkCfg *c, const uint8_t *p)
+PK_API int pk_cfg_parse(PkCfg* c, const uint8_t* p)
 {
     int i, n = p[0];
     c->n = (uint8_t)n;
     for (i = 0; i < n; i++) c->mask[i] = p[1 + i];
     p += 1 + n;
-    c->limit = p[0]; c->lr = p[1]; c->mix[0] = p[2]; c->mix[1] = p[3];
+    c->limit = p[0];
+    c->lr = p[1];
+    c->mix[0] = p[2];
+    c->mix[1] = p[3];
     c->mml = p[4];
     c->xmask = (uint16_t)(p[5] | p[6] << 8);
     return n + 8;
@@ -67,32 +70,41 @@ PK_API int pk_cfg_parse(PkCfg *c, const uint8_t *p)
 
 /* ---------------------------------------------------------------- x86 filter */
 
-/* Rotation by ip of the interval [-ip, N) (mod 2^32): in-image targets of a
+/* Rotation by ip of the interval [-ip, image_size) (mod 2^32): in-image targets of a
  * rel32 become their absolute RVA; everything else keeps its value or moves
  * within the interval, so the map is a bijection and the inverse decides the
  * same way (the decision only reads opcode bytes, which are never changed).
- * N must be < 2^31; operands at ip >= N stay as they are.  The result stays
+ * image_size must be < 2^31; operands at ip >= image_size stay as they are.  The result stays
  * little-endian: with the x86 parser context that codes 3.5% smaller than
  * big-endian on the intro (which in turn loses to no filter at all). */
-PK_API void pk_x86(uint8_t *b, uint32_t n, uint32_t rva, uint32_t N, int inverse)
+PK_API void pk_x86(uint8_t* b, uint32_t n, uint32_t rva, uint32_t image_size, int inverse)
 {
     uint32_t i = 0;
     while (i + 5 <= n) {
         uint32_t k = 0, x, ip, t;
         uint8_t op = b[i];
-        if (op == 0xE8 || op == 0xE9) k = 1;
-        else if (op == 0x0F && i + 6 <= n && (b[i + 1] & 0xF0) == 0x80) k = 2;
-        if (!k) { i++; continue; }
+        if (op == 0xE8 || op == 0xE9)
+            k = 1;
+        else if (op == 0x0F && i + 6 <= n && (b[i + 1] & 0xF0) == 0x80)
+            k = 2;
+        if (!k) {
+            i++;
+            continue;
+        }
         i += k;
         ip = rva + i + 4;
         x = b[i] | (uint32_t)b[i + 1] << 8 | (uint32_t)b[i + 2] << 16 | (uint32_t)b[i + 3] << 24;
         t = x + ip;
-        if (ip < N && t < N + ip) {
-            if (!inverse) t = t < N ? t + ip : t - N;
-            else t = t >= ip ? t - ip : t + N;
+        if (ip < image_size && t < image_size + ip) {
+            if (!inverse)
+                t = t < image_size ? t + ip : t - image_size;
+            else
+                t = t >= ip ? t - ip : t + image_size;
             x = t - ip;
-            b[i] = (uint8_t)x; b[i + 1] = (uint8_t)(x >> 8);
-            b[i + 2] = (uint8_t)(x >> 16); b[i + 3] = (uint8_t)(x >> 24);
+            b[i] = (uint8_t)x;
+            b[i + 1] = (uint8_t)(x >> 8);
+            b[i + 2] = (uint8_t)(x >> 16);
+            b[i + 3] = (uint8_t)(x >> 24);
         }
         i += 4;
     }
@@ -102,27 +114,27 @@ PK_API void pk_x86(uint8_t *b, uint32_t n, uint32_t rva, uint32_t N, int inverse
 
 typedef struct {
     /* (stage2.asm keeps its own layout of this state) */
-    uint32_t *ht;             /* 2^tbits counters: p ^ 2^21 (22 bits) << 10 | n (10 bits) */
-    uint32_t *mt;             /* match table */
-    int32_t *w;               /* 2 mixers * PK_MIXSETS * PK_NIN */
-    int16_t *st;              /* stretch, 4096 */
-    uint8_t *buf;             /* history; buf[-8..-1] must be readable zeros */
+    uint32_t* ht; /* 2^tbits counters: p ^ 2^21 (22 bits) << 10 | n (10 bits) */
+    uint32_t* mt; /* match table */
+    int32_t* w;   /* 2 mixers * PK_MIXSETS * PK_NIN */
+    int16_t* st;  /* stretch, 4096 */
+    uint8_t* buf; /* history; buf[-8..-1] must be readable zeros */
     uint32_t tbits;
     uint32_t salt;
-    uint32_t pos;             /* bytes done in buf */
-    uint32_t c0, c1, bits;    /* partial byte with leading 1, last byte, bits done */
-    uint32_t xs;              /* x86 context: field kind, bytes left, opcode */
-    uint32_t xop;             /* x86 parser: opcode (0x1xx after 0F) */
+    uint32_t pos;                       /* bytes done in buf */
+    uint32_t c0, c1, bits;              /* partial byte with leading 1, last byte, bits done */
+    uint32_t xs;                        /* x86 context: field kind, bytes left, opcode */
+    uint32_t xop;                       /* x86 parser: opcode (0x1xx after 0F) */
     uint8_t xk, xrem, ximm, xo16, xmod; /* field kind, bytes left, pending imm, 66, mod */
     int32_t nin;
-    int32_t dot[2], pm[2];    /* mixer outputs (stretch / prob) */
+    int32_t dot[2], pm[2]; /* mixer outputs (stretch / prob) */
     uint32_t wset[2];
     uint32_t mptr, mlen, mbit, midx; /* match model */
     PkCfg cfg;
     uint32_t h[PK_MAXM], idx[PK_MAXM];
     int32_t x[PK_NIN];
-    uint16_t msm[64];         /* match state map */
-    uint16_t rt[256];         /* 65536/(n+1.5) */
+    uint16_t msm[64]; /* match state map */
+    uint16_t rt[256]; /* 65536/(n+1.5) */
 } PkModel;
 
 /* room in front of the arena: the stub keeps its model state there (stage2.asm, < 1 KB) */
@@ -130,30 +142,36 @@ typedef struct {
 
 /* memory needed by pk_init for a history of nbuf bytes (bytes, 16-aligned parts) */
 #define PK_MEM_HT(tb) ((uint32_t)4 << (tb))
-#define PK_MEM_FIXED ((uint32_t)(4 << PK_MTBITS) + 2 * PK_MIXSETS * PK_NIN * 4 + 4096 * 2 + 16)
+#define PK_MEM_FIXED  ((uint32_t)(4 << PK_MTBITS) + 2 * PK_MIXSETS * PK_NIN * 4 + 4096 * 2 + 16)
 
 PK_API int pk_squash(int d)
 {
     /* round(4096 / (1 + exp(-(i - 16) / 2))), clamped to 1..4095 */
-    static const int16_t t[33] = {1, 2, 4, 6, 10, 17, 27, 45, 74, 120, 194, 311, 488, 747, 1102, 1546,
-        2048, 2550, 2994, 3349, 3608, 3785, 3902, 3976, 4022, 4051, 4069, 4079, 4086, 4090, 4092, 4094, 4095};
+    static const int16_t SQUASH_KNOTS[33] = {1,    2,    4,    6,    10,   17,   27,   45,   74,
+                                             120,  194,  311,  488,  747,  1102, 1546, 2048, 2550,
+                                             2994, 3349, 3608, 3785, 3902, 3976, 4022, 4051, 4069,
+                                             4079, 4086, 4090, 4092, 4094, 4095};
     int w;
     if (d > 2047) return 4095;
     if (d < -2047) return 1;
     w = d & 127;
     d = (d >> 7) + 16;
-    return (t[d] * (128 - w) + t[d + 1] * w + 64) >> 7;
+    return (SQUASH_KNOTS[d] * (128 - w) + SQUASH_KNOTS[d + 1] * w + 64) >> 7;
 }
 
 /* mem: zeroed block of PK_MEM_FIXED + PK_MEM_HT(tbits) + nbuf + 8 bytes */
-PK_API void pk_init(PkModel *m, uint8_t *mem, uint32_t tbits)
+PK_API void pk_init(PkModel* m, uint8_t* mem, uint32_t tbits)
 {
     int i, j, pi = 0;
     m->tbits = tbits;
-    m->ht = (uint32_t *)mem; mem += PK_MEM_HT(tbits);
-    m->mt = (uint32_t *)mem; mem += 4 << PK_MTBITS;
-    m->w = (int32_t *)mem; mem += 2 * PK_MIXSETS * PK_NIN * 4;
-    m->st = (int16_t *)mem; mem += 4096 * 2;
+    m->ht = (uint32_t*)mem;
+    mem += PK_MEM_HT(tbits);
+    m->mt = (uint32_t*)mem;
+    mem += 4 << PK_MTBITS;
+    m->w = (int32_t*)mem;
+    mem += 2 * PK_MIXSETS * PK_NIN * 4;
+    m->st = (int16_t*)mem;
+    mem += 4096 * 2;
     m->buf = mem + 8;
     for (i = -2047; i <= 2047; i++) {
         int v = pk_squash(i);
@@ -163,11 +181,14 @@ PK_API void pk_init(PkModel *m, uint8_t *mem, uint32_t tbits)
     for (j = pi; j < 4096; j++) m->st[j] = 2047;
     for (i = 0; i < 256; i++) m->rt[i] = (uint16_t)(131072 / (2 * i + 3));
     for (i = 0; i < 64; i++) m->msm[i] = 32768;
-    m->pos = 0; m->c1 = 0; m->mlen = 0; m->mptr = 0;
+    m->pos = 0;
+    m->c1 = 0;
+    m->mlen = 0;
+    m->mptr = 0;
     m->xs = m->xk = m->xop = m->xrem = m->ximm = m->xo16 = m->xmod = 0;
 }
 
-static uint32_t pk_ctxhash(const uint8_t *b, uint32_t mask, uint32_t seed)
+static uint32_t pk_ctxhash(const uint8_t* b, uint32_t mask, uint32_t seed)
 {
     uint32_t h = seed, k;
     for (k = 0; k < 8; k++)
@@ -175,23 +196,24 @@ static uint32_t pk_ctxhash(const uint8_t *b, uint32_t mask, uint32_t seed)
     return h ^ h >> 15;
 }
 
-static void pk_byte_ctx(PkModel *m)
+static void pk_byte_ctx(PkModel* m)
 {
     uint32_t i;
-    const uint8_t *b = m->buf + m->pos;
+    const uint8_t* b = m->buf + m->pos;
     for (i = 0; i < m->cfg.n; i++)
-        m->h[i] = pk_ctxhash(b, m->cfg.mask[i], (m->salt + i) * 0x9E3779B1u + m->cfg.mask[i] +
-                                                    ((m->cfg.xmask >> i & 1) ? m->xs * 0x7F4A7C15u + 2 : 0));
+        m->h[i] = pk_ctxhash(b, m->cfg.mask[i],
+                             (m->salt + i) * 0x9E3779B1u + m->cfg.mask[i] +
+                                 ((m->cfg.xmask >> i & 1) ? m->xs * 0x7F4A7C15u + 2 : 0));
 }
 
 /* x86 instruction parser: tells the model which field the next byte is
  * (opcode, ModRM, SIB, displacement, immediate) and the current opcode.  It
  * only feeds contexts: a wrong table entry costs ratio, never correctness.
- * pk_op1, a nibble per one-byte opcode (even opcode in the high nibble):
+ * PK_OP1, a nibble per one-byte opcode (even opcode in the high nibble):
  * bit 3 = ModRM follows; bits 0-2 = immediate: 0 none, 1 imm8, 2 imm16,
  * 3 imm32 (imm16 after 66), 4 imm16+imm8, 5 far pointer, 6 moffs32;
  * 7 = prefix, 15 = 0F escape. */
-static const uint8_t pk_op1[128] = {
+static const uint8_t PK_OP1[128] = {
     0x88, 0x88, 0x13, 0x00, 0x88, 0x88, 0x13, 0x0F, 0x88, 0x88, 0x13, 0x00, 0x88, 0x88, 0x13, 0x00,
     0x88, 0x88, 0x13, 0x70, 0x88, 0x88, 0x13, 0x70, 0x88, 0x88, 0x13, 0x70, 0x88, 0x88, 0x13, 0x70,
     0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
@@ -200,69 +222,97 @@ static const uint8_t pk_op1[128] = {
     0x66, 0x66, 0x00, 0x00, 0x13, 0x00, 0x00, 0x00, 0x11, 0x11, 0x11, 0x11, 0x33, 0x33, 0x33, 0x33,
     0x99, 0x20, 0x88, 0x9B, 0x40, 0x20, 0x01, 0x00, 0x88, 0x88, 0x11, 0x00, 0x88, 0x88, 0x88, 0x88,
     0x11, 0x11, 0x11, 0x11, 0x33, 0x51, 0x00, 0x00, 0x70, 0x77, 0x00, 0x88, 0x00, 0x00, 0x00, 0x88};
-/* pk_op2, 2 bits per 0F xx opcode: 0 none, 1 ModRM, 2 ModRM+imm8, 3 rel32 */
-static const uint8_t pk_op2[64] = {
+/* PK_OP2, 2 bits per 0F xx opcode: 0 none, 1 ModRM, 2 ModRM+imm8, 3 rel32 */
+static const uint8_t PK_OP2[64] = {
     0x55, 0x00, 0x00, 0x44, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x00, 0x00, 0x00, 0x00,
     0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0xAA, 0x15, 0x55, 0x55,
     0xFF, 0xFF, 0xFF, 0xFF, 0x55, 0x55, 0x55, 0x55, 0x40, 0x06, 0x40, 0x56, 0x55, 0x55, 0x65, 0x55,
     0x65, 0x6A, 0x00, 0x00, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55, 0x55};
 
-static void pk_x86_parse(PkModel *m, uint32_t c)
+static void pk_x86_parse(PkModel* m, uint32_t c)
 {
-    static const uint8_t isz[8] = {0, 1, 2, 4, 3, 6, 4, 0};
+    static const uint8_t IMM_SIZE[8] = {0, 1, 2, 4, 3, 6, 4, 0};
     uint32_t k = m->xk, f, n;
     if (k <= 1 || k == 6) {
         if (k == 0) {
-            f = pk_op1[c >> 1] >> (~c & 1) * 4 & 15;
-            if (f == 7) { if (c == 0x66) m->xo16 = 1; goto out; }
-            if (f == 15) { m->xk = 1; goto out; }
+            f = PK_OP1[c >> 1] >> (~c & 1) * 4 & 15;
+            if (f == 7) {
+                if (c == 0x66) m->xo16 = 1;
+                goto out;
+            }
+            if (f == 15) {
+                m->xk = 1;
+                goto out;
+            }
             m->xop = c;
         } else if (k == 1) {
             m->xop = 0x100 | c;
-            if ((c | 2) == 0x3A) { m->xk = 6; goto out; }
-            f = (uint32_t)"\0\10\11\3"[pk_op2[c >> 2] >> (c & 3) * 2 & 3];
-        } else f = m->xop == 0x13A ? 9 : 8;
-        n = isz[f & 7];
+            if ((c | 2) == 0x3A) {
+                m->xk = 6;
+                goto out;
+            }
+            f = (uint32_t) "\0\10\11\3"[PK_OP2[c >> 2] >> (c & 3) * 2 & 3];
+        } else
+            f = m->xop == 0x13A ? 9 : 8;
+        n = IMM_SIZE[f & 7];
         if ((f & 7) == 3 && m->xo16) n = 2;
-        if (f & 8) { m->ximm = (uint8_t)n; k = 2; n = 1; }
-        else k = n ? 5 : 0;
-    } else if (k <= 3) {  /* ModRM or SIB: rm and SIB base share bits 0-2 */
+        if (f & 8) {
+            m->ximm = (uint8_t)n;
+            k = 2;
+            n = 1;
+        } else
+            k = n ? 5 : 0;
+    } else if (k <= 3) { /* ModRM or SIB: rm and SIB base share bits 0-2 */
         if (k == 2) {
             m->xmod = (uint8_t)(c >> 6);
-            if ((m->xop & 0x1FE) == 0xF6 && (c & 0x30) == 0) m->ximm = m->xop == 0xF6 ? 1 : (m->xo16 ? 2 : 4);
-            if (m->xmod != 3 && (c & 7) == 4) { k = 3; n = 1; goto set; }
+            if ((m->xop & 0x1FE) == 0xF6 && (c & 0x30) == 0)
+                m->ximm = m->xop == 0xF6 ? 1 : (m->xo16 ? 2 : 4);
+            if (m->xmod != 3 && (c & 7) == 4) {
+                k = 3;
+                n = 1;
+                goto set;
+            }
         }
         n = m->xmod == 1 ? 1 : m->xmod == 2 ? 4 : (m->xmod == 0 && (c & 7) == 5) ? 4 : 0;
-        if (n) k = 4;
-        else { n = m->ximm; k = n ? 5 : 0; }
-    } else {  /* displacement or immediate bytes */
+        if (n)
+            k = 4;
+        else {
+            n = m->ximm;
+            k = n ? 5 : 0;
+        }
+    } else { /* displacement or immediate bytes */
         n = m->xrem - 1;
         if (!n) {
-            if (k == 4) { n = m->ximm; k = n ? 5 : 0; }
-            else k = 0;
+            if (k == 4) {
+                n = m->ximm;
+                k = n ? 5 : 0;
+            } else
+                k = 0;
         }
     }
 set:
-    m->xk = (uint8_t)k; m->xrem = (uint8_t)n;
+    m->xk = (uint8_t)k;
+    m->xrem = (uint8_t)n;
     if (!k) m->xo16 = 0;
 out:
     m->xs = m->xk << 12 | (m->xrem > 7 ? 7 : m->xrem) << 9 | m->xop;
 }
 
 /* start a new part (the history continues; contexts are salted by part) */
-PK_API void pk_part(PkModel *m, const PkCfg *c, uint32_t part)
+PK_API void pk_part(PkModel* m, const PkCfg* c, uint32_t part)
 {
     int32_t i;
     m->cfg = *c;
     m->salt = part * 0x51ED27u + 0x1234567u;
     m->nin = c->n + 2;
     for (i = 0; i < 2 * PK_MIXSETS * PK_NIN; i++) m->w[i] = 22000;
-    m->c0 = 1; m->bits = 0;
+    m->c0 = 1;
+    m->bits = 0;
     m->mlen = 0;
     pk_byte_ctx(m);
 }
 
-static uint32_t pk_mixctx(PkModel *m, int sel)
+static uint32_t pk_mixctx(PkModel* m, int sel)
 {
     switch (sel) {
     case 1: return m->c0;
@@ -275,7 +325,7 @@ static uint32_t pk_mixctx(PkModel *m, int sel)
 }
 
 /* probability (12 bit, 1..4095) that the next bit is 1 */
-PK_API int pk_predict(PkModel *m)
+PK_API int pk_predict(PkModel* m)
 {
     uint32_t i, n = m->cfg.n;
     int32_t *x = m->x, k, nm = m->cfg.mix[1] == 0xFF ? 1 : 2, p;
@@ -294,12 +344,13 @@ PK_API int pk_predict(PkModel *m)
             m->mbit = eb >> (7 - m->bits) & 1;
             m->midx = l * 2 + m->mbit;
             x[n] = m->st[m->msm[m->midx] >> 4];
-        } else m->mlen = 0;
+        } else
+            m->mlen = 0;
     }
     x[n + 1] = 256;
     for (k = 0; k < nm; k++) {
         int32_t s = 0;
-        int32_t *w;
+        int32_t* w;
         m->wset[k] = (k * PK_MIXSETS + pk_mixctx(m, m->cfg.mix[k])) * PK_NIN;
         w = m->w + m->wset[k];
         /* |x| < 2^11, |w| < 2^20: 32-bit products, sum of < 2^6 terms of < 2^23 */
@@ -315,7 +366,7 @@ PK_API int pk_predict(PkModel *m)
     return p;
 }
 
-PK_API void pk_update(PkModel *m, int y)
+PK_API void pk_update(PkModel* m, int y)
 {
     uint32_t i, n = m->cfg.n;
     int32_t k, nm = m->cfg.mix[1] == 0xFF ? 1 : 2;
@@ -324,8 +375,10 @@ PK_API void pk_update(PkModel *m, int y)
     for (i = 0; i < n; i++) {
         uint32_t s = m->ht[m->idx[i]];
         int32_t p = (int32_t)((s >> 10) ^ 0x200000), c = s & 1023;
-        if (y) p += (((0x3FFFFF - p) >> 8) * m->rt[c]) >> 8;
-        else p -= ((p >> 8) * m->rt[c]) >> 8;
+        if (y)
+            p += (((0x3FFFFF - p) >> 8) * m->rt[c]) >> 8;
+        else
+            p -= ((p >> 8) * m->rt[c]) >> 8;
         if ((uint32_t)c < lim) c++;
         m->ht[m->idx[i]] = ((uint32_t)p ^ 0x200000) << 10 | c;
     }
@@ -336,7 +389,7 @@ PK_API void pk_update(PkModel *m, int y)
     /* mixers */
     for (k = 0; k < nm; k++) {
         int32_t err = ((y << 12) - m->pm[k]) * m->cfg.lr;
-        int32_t *w = m->w + m->wset[k];
+        int32_t* w = m->w + m->wset[k];
         for (i = 0; i < (uint32_t)m->nin; i++) {
             int32_t v = w[i] + ((m->x[i] * err) >> 14);
             if (v > 0xFFFFF) v = 0xFFFFF;
@@ -352,11 +405,16 @@ PK_API void pk_update(PkModel *m, int y)
         m->buf[m->pos++] = c;
         pos = m->pos;
         pk_x86_parse(m, c);
-        m->c1 = c; m->c0 = 1; m->bits = 0;
+        m->c1 = c;
+        m->c0 = 1;
+        m->bits = 0;
         if (mml) {
             uint32_t h = 0;
-            if (m->mlen && m->buf[m->mptr] == c) { m->mlen++; m->mptr++; }
-            else m->mlen = 0;
+            if (m->mlen && m->buf[m->mptr] == c) {
+                m->mlen++;
+                m->mptr++;
+            } else
+                m->mlen = 0;
             if (pos >= mml) {
                 for (i = 1; i <= mml; i++) h = (h + m->buf[pos - i] + 1) * 0x6F4F2A35u;
                 h >>= 32 - PK_MTBITS;
@@ -365,7 +423,10 @@ PK_API void pk_update(PkModel *m, int y)
                     if (p) {
                         uint32_t l = 0;
                         while (l < 32 && l < p && m->buf[p - 1 - l] == m->buf[pos - 1 - l]) l++;
-                        if (l >= mml) { m->mlen = l; m->mptr = p; }
+                        if (l >= mml) {
+                            m->mlen = l;
+                            m->mptr = p;
+                        }
                     }
                 }
                 m->mt[h] = pos;
@@ -380,16 +441,16 @@ PK_API void pk_update(PkModel *m, int y)
  * as p - 2048 so that zeroed memory means p = 1/2; the table has 65536 + 256
  * entries.  stage1.asm implements exactly this. */
 #define PK_S1_ENTRIES (65536 + 256)
-PK_API int pk_s1_p(const uint16_t *t, uint32_t ctx)
+PK_API int pk_s1_p(const uint16_t* t, uint32_t ctx)
 {
     return (uint16_t)(t[ctx] + t[65536 + (ctx & 255)] + 4096) >> 1;
 }
-static void pk_s1_count(uint16_t *c, int y)
+static void pk_s1_count(uint16_t* c, int y)
 {
     int p = (uint16_t)(*c + 2048);
     *c = (uint16_t)(*c + (y ? (4096 - p) >> 2 : -(p >> 2)));
 }
-PK_API void pk_s1_update(uint16_t *t, uint32_t ctx, int y)
+PK_API void pk_s1_update(uint16_t* t, uint32_t ctx, int y)
 {
     pk_s1_count(t + ctx, y);
     pk_s1_count(t + 65536 + (ctx & 255), y);
@@ -402,28 +463,35 @@ typedef struct {
     const uint8_t *in, *end;
 } PkDec;
 
-PK_API void pk_dec_init(PkDec *d, const uint8_t *in, uint32_t len)
+PK_API void pk_dec_init(PkDec* d, const uint8_t* in, uint32_t len)
 {
     int i;
-    d->x1 = 0; d->x2 = 0xFFFFFFFFu; d->x = 0;
-    d->in = in; d->end = in + len;
+    d->x1 = 0;
+    d->x2 = 0xFFFFFFFFu;
+    d->x = 0;
+    d->in = in;
+    d->end = in + len;
     for (i = 0; i < 4; i++) d->x = d->x << 8 | (d->in < d->end ? *d->in++ : 0);
 }
 
-PK_API int pk_dec_bit(PkDec *d, int p)
+PK_API int pk_dec_bit(PkDec* d, int p)
 {
     uint32_t xm = d->x1 + ((d->x2 - d->x1) >> 12) * (uint32_t)p;
     int y = d->x <= xm;
-    if (y) d->x2 = xm; else d->x1 = xm + 1;
+    if (y)
+        d->x2 = xm;
+    else
+        d->x1 = xm + 1;
     while (((d->x1 ^ d->x2) & 0xFF000000u) == 0) {
-        d->x1 <<= 8; d->x2 = d->x2 << 8 | 255;
+        d->x1 <<= 8;
+        d->x2 = d->x2 << 8 | 255;
         d->x = d->x << 8 | (d->in < d->end ? *d->in++ : 0);
     }
     return y;
 }
 
 /* decode n bytes into the model's history (m->buf + m->pos) */
-PK_API void pk_decode(PkModel *m, PkDec *d, uint32_t n)
+PK_API void pk_decode(PkModel* m, PkDec* d, uint32_t n)
 {
     uint32_t end = m->pos + n;
     while (m->pos < end) pk_update(m, pk_dec_bit(d, pk_predict(m)));
@@ -432,34 +500,42 @@ PK_API void pk_decode(PkModel *m, PkDec *d, uint32_t n)
 #ifndef PK_DECODER_ONLY
 typedef struct {
     uint32_t x1, x2;
-    uint8_t *out;
+    uint8_t* out;
     uint32_t len, cap;
 } PkEnc;
 
-PK_API void pk_enc_init(PkEnc *e, uint8_t *out, uint32_t cap)
+PK_API void pk_enc_init(PkEnc* e, uint8_t* out, uint32_t cap)
 {
-    e->x1 = 0; e->x2 = 0xFFFFFFFFu; e->out = out; e->len = 0; e->cap = cap;
+    e->x1 = 0;
+    e->x2 = 0xFFFFFFFFu;
+    e->out = out;
+    e->len = 0;
+    e->cap = cap;
 }
 
-PK_API void pk_enc_bit(PkEnc *e, int p, int y)
+PK_API void pk_enc_bit(PkEnc* e, int p, int y)
 {
     uint32_t xm = e->x1 + ((e->x2 - e->x1) >> 12) * (uint32_t)p;
-    if (y) e->x2 = xm; else e->x1 = xm + 1;
+    if (y)
+        e->x2 = xm;
+    else
+        e->x1 = xm + 1;
     while (((e->x1 ^ e->x2) & 0xFF000000u) == 0) {
         if (e->len < e->cap) e->out[e->len] = (uint8_t)(e->x2 >> 24);
         e->len++;
-        e->x1 <<= 8; e->x2 = e->x2 << 8 | 255;
+        e->x1 <<= 8;
+        e->x2 = e->x2 << 8 | 255;
     }
 }
 
 /* Emit the fewest bytes that pin x inside [x1,x2] when the decoder pads with
  * zero bytes: a prefix v of x2 with v << k >= x1. */
-PK_API void pk_enc_flush(PkEnc *e)
+PK_API void pk_enc_flush(PkEnc* e)
 {
     int k;
     for (k = 1; k <= 4; k++) {
         uint32_t sh = 32 - 8 * k;
-        uint32_t v = (e->x2 >> sh) << sh;  /* x2 truncated to k bytes */
+        uint32_t v = (e->x2 >> sh) << sh; /* x2 truncated to k bytes */
         if (v >= e->x1) {
             int j;
             for (j = 0; j < k; j++) {

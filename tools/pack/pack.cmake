@@ -3,9 +3,10 @@
 #   pack              native packer, ${CMAKE_BINARY_DIR}/pack
 #   pack_unit_tests   GoogleTest: decoder round trips, x86 filter symmetry
 #   pack_fixtures     Win32 test programs (tests/pack/fixtures) for the Wine tests
-#   intro_pack(IN OUT MAP)  custom command OUT <- pack IN --map MAP
-# Tests: pack.unit, pack.python (add_test). HOST_PYTHON (set by the top-level CMakeLists) is
-# Debian's python3, whose python3-pefile tools/lib/deps.sh installs.
+#   intro_pack(IN OUT MAP)  custom command OUT <- pack IN --map MAP, with OUT.report.txt
+#                           and the JSON sidecar OUT.pack.json (read by tools/lib/size_ledger.py)
+# Tests: tests/pack/pack.cmake (pack_unit, pack_cli, pack_wine). HOST_PYTHON (set by the
+# top-level CMakeLists) is Debian's python3, whose python3-pefile tools/lib/deps.sh installs.
 find_program(PACK_MINGW_GCC i686-w64-mingw32-gcc REQUIRED)  # the Win32 test fixtures
 find_program(PACK_NASM nasm REQUIRED)
 find_package(GTest REQUIRED)
@@ -36,7 +37,8 @@ add_custom_command(
     DEPENDS ${PACK_GEN_DIR}/pack_stage2.bin ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/bin2h.cmake
     VERBATIM)
 
-add_executable(pack ${PACK_SRC_DIR}/pack.cpp ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h)
+add_executable(pack ${PACK_SRC_DIR}/pack.cpp ${PACK_SRC_DIR}/pe.cpp ${PACK_SRC_DIR}/map_file.cpp
+    ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h)
 target_include_directories(pack PRIVATE ${PACK_SRC_DIR} ${PACK_GEN_DIR})
 target_compile_features(pack PRIVATE cxx_std_17)
 target_compile_options(pack PRIVATE -O2 -Wall)
@@ -73,16 +75,9 @@ foreach(fx fixture fixture_big)
 endforeach()
 add_custom_target(pack_fixtures ALL DEPENDS ${PACK_FIXTURE_OUTPUTS})
 
-enable_testing()
-add_test(NAME pack.unit COMMAND pack_unit_tests)
-add_test(NAME pack.python
-         COMMAND ${HOST_PYTHON} -m unittest discover -s ${PACK_TEST_DIR} -p "test_*.py" -v)
-set_tests_properties(pack.python PROPERTIES
-    ENVIRONMENT "PACK_BIN=${CMAKE_BINARY_DIR}/pack;PACK_FIXTURES=${PACK_FIX_DIR}"
-    TIMEOUT 900)
-
 # intro_pack(IN OUT MAP [DEPENDS target...]): OUT is the packed IN; report in
-# OUT.report.txt; the target is <name of OUT>_packed (intro.exe -> intro_packed).
+# OUT.report.txt, the same figures as JSON in OUT.pack.json; the target is
+# <name of OUT>_packed (intro.exe -> intro_packed).
 # DEPENDS: targets that produce IN/MAP when they come from another directory or
 # an ExternalProject.  INTRO_PACK_ARGS adds options, e.g. --fast (no model
 # search, ~0.1 s instead of ~20 s) or --search 60.
@@ -91,8 +86,9 @@ function(intro_pack IN OUT MAP)
     cmake_parse_arguments(PARSE_ARGV 3 _ip "" "" "DEPENDS")
     separate_arguments(_extra UNIX_COMMAND "${INTRO_PACK_ARGS}")
     add_custom_command(
-        OUTPUT ${OUT} ${OUT}.report.txt
-        COMMAND $<TARGET_FILE:pack> ${IN} -o ${OUT} --map ${MAP} --report ${OUT}.report.txt ${_extra}
+        OUTPUT ${OUT} ${OUT}.report.txt ${OUT}.pack.json
+        COMMAND $<TARGET_FILE:pack> ${IN} -o ${OUT} --map ${MAP} --report ${OUT}.report.txt
+                --json ${OUT}.pack.json ${_extra}
         DEPENDS pack ${IN} ${MAP} ${_ip_DEPENDS}
         COMMENT "pack: ${IN} -> ${OUT}"
         VERBATIM)
@@ -102,3 +98,7 @@ function(intro_pack IN OUT MAP)
         add_dependencies(${_name}_packed ${_ip_DEPENDS})
     endif()
 endfunction()
+
+# The tests live with the tests (tests/pack/pack.cmake); included here until tests/tests.cmake
+# lists that fragment (include_guard there makes the second include a no-op).
+include(${PACK_TEST_DIR}/pack.cmake)

@@ -7,8 +7,8 @@
 ; and verifies with it, and the tests run this file under Wine on packed
 ; corpora and compare the results with the originals, so any divergence from
 ; model.h shows up as a failing test.  Tables are not duplicated: pack copies
-; pk_op1, pk_op2 and the squash knots (pk_squash((k-16)*128)) from model.h
-; into the parameter block below.  Only isz[] and the 0F field table of
+; PK_OP1, PK_OP2 and the squash knots (pk_squash((k-16)*128)) from model.h
+; into the parameter block below.  Only IMM_SIZE[] and the 0F field table of
 ; pk_x86_parse are repeated here (12 bytes).
 ;
 ; Called by stage 1 (which restores every register afterwards); returns the
@@ -961,7 +961,7 @@ x86inv:
     popad
     ret
 
-isz:    db 0, 1, 2, 4, 3, 6, 4, 0   ; pk_x86_parse: isz[]
+isz:    db 0, 1, 2, 4, 3, 6, 4, 0   ; pk_x86_parse: IMM_SIZE[]
 f2tab:  db 0, 8, 9, 3               ; pk_x86_parse: "\0\10\11\3"
 s_lla:  db "LoadLibraryA", 0
     align 4, db 0
@@ -969,8 +969,8 @@ magic:  dd 0x54534B50               ; 'PKST': pack finds the block by this
 p_blob: dd 0                        ; metadata + compressed stream
 p_mem:  dd 0                        ; zeroed model memory
 p_s1:   dd 0                        ; stage 1's parameter block (p_comp)
-p_op1:  times 128 db 0              ; pack copies model.h's pk_op1 here
-p_op2:  times 64 db 0               ; ... pk_op2
+p_op1:  times 128 db 0              ; pack copies model.h's PK_OP1 here
+p_op2:  times 64 db 0               ; ... PK_OP2
 p_sq:   times 33 dw 0               ; ... pk_squash((k - 16) * 128), k = 0..32
 p_meta:                             ; pack appends the metadata: oep base size tbits
                                     ; origbase N nparts nseg nprot clen, { len cfg }*
