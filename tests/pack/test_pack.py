@@ -14,6 +14,7 @@ import os
 import random
 import re
 import shutil
+import stat
 import struct
 import subprocess
 import sys
@@ -29,7 +30,7 @@ FIXTURE_NAMES = ["fixture", "fixture_big"]
 
 
 def run_pack(*args, timeout=300):
-    return subprocess.run([PACK, *args], capture_output=True, text=True, timeout=timeout)
+    return subprocess.run([PACK, *args], capture_output=True, text=True, errors="replace", timeout=timeout)
 
 
 def fixture(name, ext=".exe"):
@@ -207,6 +208,212 @@ class BadInputs(unittest.TestCase):
         first = imp.struct.OriginalFirstThunk or imp.struct.FirstThunk
         off = pe.get_offset_from_rva(first)
         self.refused("ordinal.exe", patched(self.exe, [(off, "<I", 0x80120000)]), r"ordinal")
+
+
+def section_table(exe):
+    """(offset of the section table, number of sections) of a PE file's bytes."""
+    lfa = struct.unpack_from("<I", exe, 0x3C)[0]
+    nsec, opt = struct.unpack_from("<H", exe, lfa + 6)[0], struct.unpack_from("<H", exe, lfa + 20)[0]
+    return lfa + 24 + opt, nsec
+
+
+class Hardening(unittest.TestCase):
+    """Issue 16 item 2: each case crashed, packed garbage or lost a file before its fix."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-hard-")
+        with open(fixture("fixture"), "rb") as f:
+            cls.exe = f.read()
+        cls.lfa = struct.unpack_from("<I", cls.exe, 0x3C)[0]
+        cls.src = os.path.join(cls.tmp, "fixture.exe")
+        with open(cls.src, "wb") as f:
+            f.write(cls.exe)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def path(self, name):
+        return os.path.join(self.tmp, name)
+
+    def write(self, name, data):
+        with open(self.path(name), "wb") as f:
+            f.write(data)
+        return self.path(name)
+
+    def assert_one_line_error(self, r, pattern):
+        self.assertEqual(r.returncode, 1, f"rc {r.returncode}\n{r.stdout}\n{r.stderr}")
+        self.assertRegex(r.stderr, pattern)
+        self.assertTrue(r.stderr.startswith("pack: "), r.stderr)
+        self.assertEqual(r.stderr.count("\n"), 1, r.stderr)
+        self.assertTrue(all(32 <= ord(c) < 127 for c in r.stderr.rstrip("\n")), repr(r.stderr))
+
+    def test_file_alignment_out_of_range(self):
+        # >= 0xFFFFF000 made align() wrap to 0 (segfault); 0 and non-powers of two are not PE
+        oh = self.lfa + 24
+        for fa in (0xFFFFF000, 0xFFFFFE00, 0x80000000, 0x10000, 0x300, 0):
+            with self.subTest(fa=hex(fa)):
+                p = self.write(f"fa{fa:x}.exe", patched(self.exe, [(oh + 36, "<I", fa)]))
+                r = run_pack(p, "-o", p + ".out", "--fast")
+                self.assert_one_line_error(r, r"FileAlignment")
+                self.assertFalse(os.path.exists(p + ".out"))
+
+    def test_raw_data_past_the_end_is_not_heap(self):
+        # a FileAlignment that wraps, and the last section's raw data reaching past the end of
+        # the file: it used to copy (and pack) whatever followed the file in the packer's heap
+        oh = self.lfa + 24
+        st, nsec = section_table(self.exe)
+        last = st + 40 * (nsec - 1)
+        grow = [(last + 8, "<I", 0x7000), (last + 16, "<I", 0x7000),
+                (oh + 56, "<I", struct.unpack_from("<I", self.exe, last + 12)[0] + 0x7000)]
+        data = patched(self.exe, [(oh + 36, "<I", 0xFFFFF000)] + grow)
+        p = self.write("heap.exe", data)
+        r = run_pack(p, "-o", p + ".out", "--fast")
+        self.assert_one_line_error(r, r"FileAlignment|beyond the end")
+        # with a valid alignment the same section is a truncated file
+        p = self.write("heap2.exe", patched(self.exe, grow))
+        r = run_pack(p, "-o", p + ".out", "--fast")
+        self.assert_one_line_error(r, r"beyond the end of the file")
+
+    def test_section_names_printed_safely(self):
+        st, nsec = section_table(self.exe)
+        # section 2 not page aligned, with a binary name; then with an empty name
+        for name, shown in ((b"\x01\xfe\x1b[2J", r"\\x01\\xfe\\x1b\[2J"), (b"", r"#2")):
+            with self.subTest(name=name):
+                raw = name.ljust(8, b"\0")
+                rva = struct.unpack_from("<I", self.exe, st + 40 + 12)[0]
+                data = bytearray(patched(self.exe, [(st + 40 + 12, "<I", rva + 0x10)]))
+                data[st + 40:st + 48] = raw
+                p = self.write("names.exe", bytes(data))
+                r = run_pack(p, "-o", p + ".out", "--fast")
+                self.assert_one_line_error(r, "section " + shown + " not page aligned")
+
+    def test_model_only_on_a_folder(self):
+        r = run_pack("--model-only", self.tmp)
+        self.assert_one_line_error(r, r"is a directory")
+        self.assertNotIn("round trip ok", r.stdout)
+
+    def test_unreadable_input(self):
+        r = run_pack(self.path("missing.exe"), "-o", self.path("missing.out"), "--fast")
+        self.assert_one_line_error(r, r"cannot read .*missing\.exe")
+
+    def test_search_needs_a_number(self):
+        for value in ("abc", "", "1x", "-1", "nan", "inf", "1e999"):
+            with self.subTest(value=value):
+                r = run_pack(self.src, "-o", self.path("s.out"), "--search", value)
+                self.assert_one_line_error(r, r"--search")
+                self.assertFalse(os.path.exists(self.path("s.out")))
+
+    def test_output_equal_to_input(self):
+        ref = run_pack(self.src, "-o", self.path("ref.exe"), "--fast")
+        self.assertEqual(ref.returncode, 0, ref.stderr)
+        inplace = self.write("inplace.exe", self.exe)
+        r = run_pack(inplace, "-o", inplace, "--fast")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(inplace, "rb") as f, open(self.path("ref.exe"), "rb") as g:
+            self.assertEqual(f.read(), g.read())
+        # the headline's figures are the input's, not the overwritten file's
+        figures = lambda out: re.sub(r"^pack: \S+: ", "", out).split("; pack ")[0]
+        self.assertEqual(figures(r.stdout), figures(ref.stdout))
+
+    def test_errors_before_the_exe_is_written(self):
+        out = self.write("keep.exe", b"previous good exe")
+        before = sorted(os.listdir(self.tmp))
+        for extra, pattern in ((["--map", self.path("no.map")], r"map file"),
+                               (["--report", self.path("nodir/r.txt")], r"cannot write"),
+                               (["--json", self.path("nodir/r.json")], r"cannot write"),
+                               (["--report", self.tmp], r"cannot write")):
+            with self.subTest(extra=extra):
+                r = run_pack(self.src, "-o", out, "--fast", *extra)
+                self.assert_one_line_error(r, pattern)
+                with open(out, "rb") as f:
+                    self.assertEqual(f.read(), b"previous good exe")
+        self.assertEqual(sorted(os.listdir(self.tmp)), before, "no file left behind")
+
+    def test_full_disk_keeps_the_old_exe(self):
+        # a file size limit makes the write fail half-way, as a full disk does
+        import resource
+        import signal
+        out = self.write("old.exe", b"previous good exe")
+        before = sorted(os.listdir(self.tmp))
+
+        def limit():
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+        r = subprocess.run([PACK, self.src, "-o", out, "--fast"], capture_output=True, text=True,
+                           timeout=60, preexec_fn=limit)
+        self.assert_one_line_error(r, r"cannot write")
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(), b"previous good exe")
+        self.assertEqual(sorted(os.listdir(self.tmp)), before, "no partial file left behind")
+
+    def test_writes_through_a_device(self):
+        r = run_pack(self.src, "-o", "/dev/null", "--fast")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(stat_is_char("/dev/null"))
+        r = run_pack(self.src, "-o", "/dev/full", "--fast")
+        self.assert_one_line_error(r, r"cannot write /dev/full")
+        self.assertTrue(stat_is_char("/dev/full"), "/dev/full is still the device")
+
+    def test_writes_through_a_fifo(self):
+        import threading
+        ref = run_pack(self.src, "-o", self.path("ref2.exe"), "--fast")
+        self.assertEqual(ref.returncode, 0, ref.stderr)
+        fifo = self.path("fifo.exe")
+        os.mkfifo(fifo)
+        got = []
+        reader = threading.Thread(target=lambda: got.append(open(fifo, "rb").read()))
+        reader.start()
+        r = run_pack(self.src, "-o", fifo, "--fast")
+        reader.join(30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(stat.S_ISFIFO(os.lstat(fifo).st_mode), "still a FIFO")
+        with open(self.path("ref2.exe"), "rb") as f:
+            self.assertEqual(got, [f.read()])
+
+    def test_writes_through_a_symlink(self):
+        os.makedirs(self.path("real"), exist_ok=True)
+        target = self.write("real/target.exe", b"old")
+        link = self.path("link.exe")
+        os.symlink(target, link)
+        r = run_pack(self.src, "-o", link, "--fast")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.islink(link), "the link is still a link")
+        with open(target, "rb") as f:
+            self.assertEqual(f.read()[:2], b"MZ")
+        os.symlink(self.path("real/nothing.exe"), self.path("dangling.exe"))
+        r = run_pack(self.src, "-o", self.path("dangling.exe"), "--fast")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.islink(self.path("dangling.exe")))
+        self.assertTrue(os.path.exists(self.path("real/nothing.exe")))
+
+    def test_output_is_a_directory(self):
+        os.makedirs(self.path("adir"), exist_ok=True)
+        r = run_pack(self.src, "-o", self.path("adir"), "--fast")
+        self.assert_one_line_error(r, r"is a directory")
+        self.assertTrue(os.path.isdir(self.path("adir")))
+
+    def test_permissions_follow_the_umask(self):
+        for mask in (0o022, 0o027, 0o077):
+            with self.subTest(umask=oct(mask)):
+                out = self.path(f"perm{mask:o}.exe")
+                r = subprocess.run([PACK, self.src, "-o", out, "--fast", "--json", out + ".json"],
+                                   capture_output=True, text=True, timeout=60,
+                                   preexec_fn=lambda: os.umask(mask))
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertEqual(stat.S_IMODE(os.stat(out).st_mode), 0o666 & ~mask)
+                self.assertEqual(stat.S_IMODE(os.stat(out + ".json").st_mode), 0o666 & ~mask)
+        # an existing output keeps its own mode
+        out = self.write("mode.exe", b"x")
+        os.chmod(out, 0o750)
+        r = run_pack(self.src, "-o", out, "--fast")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(stat.S_IMODE(os.stat(out).st_mode), 0o750)
+
+
+def stat_is_char(path):
+    return stat.S_ISCHR(os.stat(path).st_mode)
 
 
 class WineSession:
@@ -399,6 +606,42 @@ class WineFixtures(WineRuns, unittest.TestCase):
                 self.assertIn(b"checksum", out0)
                 self.assertNotEqual(rc0, 0)
                 self.assertEqual((rc1, out1), (rc0, out0))
+
+
+class WineHardening(WineRuns, unittest.TestCase):
+    """Inputs the packed exe used to get wrong (issue 16 item 2), run packed and unpacked."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-wine-hard-")
+        cls.cases = {}
+        # resources: LoadStringA and LoadResource read data entries whose RVAs must move
+        cls.cases["resources"] = fixture("fixture_res")
+        # an import directory of Size 0: loaders walk the descriptors whatever the size says
+        with open(fixture("fixture"), "rb") as f:
+            exe = f.read()
+        dd = struct.unpack_from("<I", exe, 0x3C)[0] + 24 + 96
+        p = os.path.join(cls.tmp, "imports_size0.exe")
+        with open(p, "wb") as f:
+            f.write(patched(exe, [(dd + 8 + 4, "<I", 0)]))
+        cls.cases["imports_size0"] = p
+        cls.packed = {}
+        for name, src in cls.cases.items():
+            out = os.path.join(cls.tmp, name + ".packed.exe")
+            cls.packed[name] = (run_pack(src, "-o", out, "--fast"), out)
+        cls.wine_session = WineSession()
+
+    def test_packed_runs_like_unpacked(self):
+        for name, src in self.cases.items():
+            with self.subTest(name=name):
+                r, out = self.packed[name]
+                self.assertEqual(r.returncode, 0, r.stderr)
+                rc0, out0 = self.wine(src)
+                self.assertIn(b"checksum", out0)
+                if name == "resources":
+                    self.assertIn(b"string 22 'packed strings survive'; rcdata 29 bytes 'resource payload",
+                                  out0)
+                self.assertEqual(self.wine(out), (rc0, out0))
 
 
 class StubCorpus(WineRuns, unittest.TestCase):

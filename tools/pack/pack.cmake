@@ -37,8 +37,12 @@ add_custom_command(
     DEPENDS ${PACK_GEN_DIR}/pack_stage2.bin ${PACK_GEN_DIR}/pack_stage1.bin ${PACK_SRC_DIR}/bin2h.cmake
     VERBATIM)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PACK_LZMA REQUIRED IMPORTED_TARGET liblzma) # the raw-LZMA yardstick
+find_package(Threads REQUIRED)
 add_executable(pack ${PACK_SRC_DIR}/pack.cpp ${PACK_SRC_DIR}/pe.cpp ${PACK_SRC_DIR}/map_file.cpp
-    ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h)
+    ${PACK_SRC_DIR}/output.cpp ${PACK_GEN_DIR}/pack_stage2.h ${PACK_GEN_DIR}/pack_stage1.h)
+target_link_libraries(pack PRIVATE PkgConfig::PACK_LZMA Threads::Threads)
 target_include_directories(pack PRIVATE ${PACK_SRC_DIR} ${PACK_GEN_DIR})
 target_compile_features(pack PRIVATE cxx_std_17)
 target_compile_options(pack PRIVATE -O2 -Wall)
@@ -56,23 +60,37 @@ set(PACK_FIX_DIR ${CMAKE_BINARY_DIR}/pack_fixtures)
 set(PACK_FIX_FLAGS -Os -std=c99 -ffreestanding -nostdlib -fno-asynchronous-unwind-tables
     -fno-tree-loop-distribute-patterns -fno-stack-protector
     -Wl,-e,_entry@0 -Wl,--disable-dynamicbase -Wl,--image-base,0x400000 -s)
+find_program(PACK_MINGW_WINDRES i686-w64-mingw32-windres REQUIRED) # fixture_res's resources
 set(PACK_FIXTURE_OUTPUTS)
-foreach(fx fixture fixture_big)
-    set(_def)
-    if(fx STREQUAL "fixture_big")
-        set(_def -DBIG=1)
+# pack_fixture(NAME [DEFINES -D...] [RC file.rc]): ${PACK_FIX_DIR}/NAME.exe and NAME.map from
+# fixtures/fixture.c.
+function(pack_fixture fx)
+    cmake_parse_arguments(PARSE_ARGV 1 _pf "" "RC" "DEFINES")
+    set(_extra_src)
+    set(_deps ${PACK_TEST_DIR}/fixtures/fixture.c)
+    set(_rc_cmd)
+    if(_pf_RC)
+        set(_res ${PACK_FIX_DIR}/${fx}.res.o)
+        set(_rc_cmd COMMAND ${PACK_MINGW_WINDRES} -O coff -o ${_res} ${PACK_TEST_DIR}/fixtures/${_pf_RC})
+        set(_extra_src ${_res})
+        list(APPEND _deps ${PACK_TEST_DIR}/fixtures/${_pf_RC})
     endif()
     add_custom_command(
         OUTPUT ${PACK_FIX_DIR}/${fx}.exe ${PACK_FIX_DIR}/${fx}.map
         COMMAND ${CMAKE_COMMAND} -E make_directory ${PACK_FIX_DIR}
-        COMMAND ${PACK_MINGW_GCC} ${PACK_FIX_FLAGS} ${_def}
+        ${_rc_cmd}
+        COMMAND ${PACK_MINGW_GCC} ${PACK_FIX_FLAGS} ${_pf_DEFINES}
                 -o ${PACK_FIX_DIR}/${fx}.exe -Wl,-Map=${PACK_FIX_DIR}/${fx}.map
-                ${PACK_TEST_DIR}/fixtures/fixture.c -lkernel32 -luser32
-        DEPENDS ${PACK_TEST_DIR}/fixtures/fixture.c
+                ${PACK_TEST_DIR}/fixtures/fixture.c ${_extra_src} -lkernel32 -luser32
+        DEPENDS ${_deps}
         COMMENT "pack: building test fixture ${fx}.exe"
         VERBATIM)
-    list(APPEND PACK_FIXTURE_OUTPUTS ${PACK_FIX_DIR}/${fx}.exe)
-endforeach()
+    set(PACK_FIXTURE_OUTPUTS ${PACK_FIXTURE_OUTPUTS} ${PACK_FIX_DIR}/${fx}.exe PARENT_SCOPE)
+endfunction()
+pack_fixture(fixture)
+pack_fixture(fixture_big DEFINES -DBIG=1)
+# a string table and an RCDATA resource, read back with LoadStringA / LoadResource
+pack_fixture(fixture_res DEFINES -DRES=1 RC fixture.rc)
 add_custom_target(pack_fixtures ALL DEPENDS ${PACK_FIXTURE_OUTPUTS})
 
 # intro_pack(IN OUT MAP [DEPENDS target...]): OUT is the packed IN; report in

@@ -32,10 +32,17 @@
 #include "map_file.h"
 #include "pack_stage1.h"
 #include "pack_stage2.h"
+#include "output.h"
 #include "pe.h"
 
+#include <lzma.h>
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <future>
 #include <cinttypes>
 #include <cstdarg>
 #include <cstdio>
@@ -56,11 +63,15 @@ constexpr uint32_t SECTION_ALIGN = 0x1000;
 constexpr uint32_t STAGE2_MAGIC = 0x54534B50u; // 'PKST'
 constexpr uint32_t STAGE1_MAGIC = 0x31534B50u; // 'PKS1'
 
-bool read_file(const std::string& path, Bytes& out)
+// The whole input; refuses a folder, an unreadable or an oversized file with the reason.
+Bytes read_input(const std::string& path)
 {
+    struct stat st;
+    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+        refuse("cannot read %s: is a directory", path.c_str());
     FILE* f = fopen(path.c_str(), "rb");
-    if (!f) return false;
-    out.clear();
+    if (!f) refuse("cannot read %s: %s", path.c_str(), strerror(errno));
+    Bytes out;
     uint8_t buf[65536];
     size_t n;
     while ((n = fread(buf, 1, sizeof buf, f)) > 0) {
@@ -70,8 +81,11 @@ bool read_file(const std::string& path, Bytes& out)
             refuse("input file too large (> 256 MB)");
         }
     }
+    bool failed = ferror(f);
+    int err = errno;
     fclose(f);
-    return true;
+    if (failed) refuse("cannot read %s: %s", path.c_str(), strerror(err));
+    return out;
 }
 
 double now_s()
@@ -80,32 +94,42 @@ double now_s()
         .count();
 }
 
-std::string shell_quote(const std::string& s)
-{
-    std::string r = "'";
-    for (char c : s) {
-        if (c == '\'')
-            r += "'\\''";
-        else
-            r += c;
-    }
-    return r + "'";
-}
+// Raw LZMA (x86 BCJ filter + LZMA1 at preset 9e, as `xz --format=raw --x86
+// --lzma1=preset=9e`) of the input, the best over a grid of literal context and position
+// bits: the yardstick the report compares the packer's stream with. The grid (lp 0, lc 0-4,
+// pb 0-2) holds the best of the full lc/lp/pb space on both intro exes (measured: within
+// 0 bytes of all 75 combinations) at a fifth of the time.
+struct LzmaFigures {
+    long preset = -1; // preset 9e as it is (lc 3, lp 0, pb 2)
+    long best = -1;
+    int lc = 3, lp = 0, pb = 2;
+};
 
-// bytes of `xz --format=raw --x86 --lzma1=preset=9e` of a file, -1 if xz is missing
-long xz_size(const std::string& path)
+LzmaFigures raw_lzma(const Bytes& data)
 {
-    std::string cmd =
-        "xz --format=raw --x86 --lzma1=preset=9e -c -- " + shell_quote(path) + " 2>/dev/null";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    long n = 0;
-    char buf[65536];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, p)) > 0) n += (long)k;
-    int rc = pclose(p);
-    if (rc != 0) return -1;
-    return n;
+    LzmaFigures r;
+    Bytes out(data.size() + data.size() / 2 + 4096);
+    for (int lc = 0; lc <= 4; lc++)
+        for (int pb = 0; pb <= 2; pb++) {
+            lzma_options_lzma opt;
+            if (lzma_lzma_preset(&opt, 9 | LZMA_PRESET_EXTREME)) return r;
+            opt.lc = lc;
+            opt.lp = 0;
+            opt.pb = pb;
+            lzma_filter filters[3] = {
+                {LZMA_FILTER_X86, nullptr}, {LZMA_FILTER_LZMA1, &opt}, {LZMA_VLI_UNKNOWN, nullptr}};
+            size_t pos = 0;
+            if (lzma_raw_buffer_encode(filters, nullptr, data.data(), data.size(), out.data(), &pos,
+                                       out.size()) != LZMA_OK)
+                return LzmaFigures();
+            if (lc == 3 && pb == 2) r.preset = (long)pos;
+            if (r.best < 0 || (long)pos < r.best) {
+                r.best = (long)pos;
+                r.lc = lc;
+                r.pb = pb;
+            }
+        }
+    return r;
 }
 
 struct Options {
@@ -120,6 +144,20 @@ struct Options {
                     "[--fast] [--search SECONDS]\n"
                     "       pack --model-only FILE [--x86] [--fast] [--search SECONDS]\n");
     exit(1);
+}
+
+// A command-line number: all of the text, finite, at least 0.
+double parse_seconds(const char* option, const std::string& text)
+{
+    char* end = nullptr;
+    errno = 0;
+    double v = strtod(text.c_str(), &end);
+    if (text.empty() || *end || errno == ERANGE || !std::isfinite(v) || v < 0) {
+        fprintf(stderr, "pack: %s: '%s' is not a number of seconds (0 or more)\n", option,
+                text.c_str());
+        exit(1);
+    }
+    return v;
 }
 
 std::vector<pk::Part> search_parts(const Bytes& stream,
@@ -146,8 +184,7 @@ std::vector<pk::Part> search_parts(const Bytes& stream,
 
 int model_only(const Options& o)
 {
-    Bytes data;
-    if (!read_file(o.in, data)) refuse("cannot read %s", o.in.c_str());
+    Bytes data = read_input(o.in);
     if (data.size() > (64u << 20)) refuse("file too large for --model-only (> 64 MB)");
     double t0 = now_s();
     Bytes stream = data;
@@ -230,19 +267,25 @@ struct Segment {
 // The stream the model codes: [segment/protection table][code sections,
 // x86-filtered][data sections][import name list], and its parts.
 struct Streams {
+    uint32_t shift = 0; // resource data RVAs moved by this (the layout's D)
+    Bytes img;          // the image the segments come from (resources moved)
     std::vector<Segment> segs;
     Bytes table, code, data, names;
     Bytes stream;
     std::vector<std::pair<uint32_t, bool>> part_lens; // length, is code
 };
 
-Streams build_streams(const PeImage& pe)
+Streams build_streams(const PeImage& pe, uint32_t shift)
 {
     Streams s;
+    s.shift = shift;
+    s.img = pe.img;
+    // resource data entries hold RVAs: the packed image base is lower by the shift
+    if (pe.dir_rva[2]) shift_resources(s.img, pe.dir_rva[2], shift);
     for (auto& sec : pe.secs) {
         uint32_t n = std::min(sec.rawsize, sec.vsize);
         uint32_t full = n;
-        while (n && pe.img[sec.rva + n - 1] == 0) n--;
+        while (n && s.img[sec.rva + n - 1] == 0) n--;
         if (!n) continue;
         n = std::min(align_up(n, 4), full); // keep the stream dword-aligned like the image
         s.segs.push_back({sec.rva, n, is_code_section(sec.ch)});
@@ -250,7 +293,7 @@ Streams build_streams(const PeImage& pe)
     std::stable_sort(s.segs.begin(), s.segs.end(),
                      [](const Segment& a, const Segment& b) { return a.code > b.code; });
     for (auto& seg : s.segs) {
-        Bytes b(pe.img.begin() + seg.rva, pe.img.begin() + seg.rva + seg.len);
+        Bytes b(s.img.begin() + seg.rva, s.img.begin() + seg.rva + seg.len);
         if (seg.code) {
             pk_x86(b.data(), seg.len, seg.rva, pe.size_image, 0);
             s.code.insert(s.code.end(), b.begin(), b.end());
@@ -314,7 +357,7 @@ Coded model_search(const Streams& s, const Options& o)
 
 // Decode everything with the decoder (same source as the stub) and undo the
 // x86 filter: any difference is an internal error, never a bad exe.
-void verify(Coded& c, const Streams& s, const PeImage& pe)
+void verify(Coded& c, const Streams& s)
 {
     double t1 = now_s();
     Bytes back = pk::decode(c.comp.data(), c.comp.size(), c.parts, c.tbits);
@@ -323,8 +366,8 @@ void verify(Coded& c, const Streams& s, const PeImage& pe)
     uint32_t p = (uint32_t)s.table.size();
     for (auto& seg : s.segs) {
         Bytes b(back.begin() + p, back.begin() + p + seg.len);
-        if (seg.code) pk_x86(b.data(), seg.len, seg.rva, pe.size_image, 1);
-        if (memcmp(b.data(), &pe.img[seg.rva], seg.len))
+        if (seg.code) pk_x86(b.data(), seg.len, seg.rva, (uint32_t)s.img.size(), 1);
+        if (memcmp(b.data(), &s.img[seg.rva], seg.len))
             throw std::runtime_error("internal error: x86 filter mismatch");
         p += seg.len;
     }
@@ -423,7 +466,10 @@ Bytes stage2_metadata(const PeImage& pe, const Streams& s, const Coded& c, uint3
 
 // .pack raw: stage 1 | import table | stage 2 + metadata (compressed) | stream
 // .bss: stage 2 (runs there) | stage-1 counters | model memory + history
-Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const Stubs& stubs)
+// The shift D is the smallest 64 KB multiple (at least min_shift) that leaves room below
+// the original first section for .pack.
+Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const Stubs& stubs,
+                    uint32_t min_shift)
 {
     Layout l;
     const Stub& stage1 = stubs.stage1;
@@ -476,8 +522,9 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     uint32_t s2_max = (uint32_t)s2.size() + (uint32_t)s2.size() / 8 + 64;
     uint32_t pack_raw_est = s2_off + s2_max + (uint32_t)c.comp.size() + 64 * 16 + 256;
     uint32_t pack_end = 0x1000 + align_up(pack_raw_est, SECTION_ALIGN);
-    l.shift = std::max<uint32_t>(
-        0x10000, align_up(pack_end > l.first_rva ? pack_end - l.first_rva : 0, 0x10000));
+    l.shift =
+        std::max<uint32_t>(std::max<uint32_t>(0x10000, min_shift),
+                           align_up(pack_end > l.first_rva ? pack_end - l.first_rva : 0, 0x10000));
     if (pe.base < l.shift + 0x10000)
         refuse("relocations needed: ImageBase 0x%x is too low to place the %u KB stub area below "
                "it",
@@ -607,13 +654,6 @@ Bytes write_headers(const PeImage& pe, const Layout& l, const Stubs& stubs)
     return out;
 }
 
-void write_file(const std::string& path, const Bytes& data)
-{
-    FILE* f = fopen(path.c_str(), "wb");
-    if (!f || fwrite(data.data(), 1, data.size(), f) != data.size() || fclose(f) != 0)
-        refuse("cannot write %s", path.c_str());
-}
-
 // ------------------------------------------------------------------ report
 
 std::string json_string(const std::string& s)
@@ -688,10 +728,11 @@ struct Report {
 };
 
 Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const Bytes& out,
-                   const Streams& s, const Coded& c, const Layout& l, const Stubs& stubs)
+                   const Streams& s, const Coded& c, const Layout& l, const Stubs& stubs,
+                   const std::vector<Symbol>& map_symbols, const LzmaFigures& lz)
 {
     PartFigures f = part_figures(s, c);
-    long xz = xz_size(o.in);
+    long xz = lz.preset;
     double ratio = xz > 0 ? (double)out.size() / xz : 0;
     uint32_t pad = (uint32_t)l.pack.size() - l.pack_used;
     std::ostringstream rep;
@@ -732,7 +773,7 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
     for (auto& n : pe.notes) put("note: %s\n", n.c_str());
     std::vector<SymbolCost> syms;
     if (!o.map.empty()) {
-        syms = symbol_costs(parse_map(o.map), pe, s, c);
+        syms = symbol_costs(map_symbols, pe, s, c);
         put("\nper symbol (from %s), compressed bytes = sum of -log2 p of its bits / 8:\n",
             o.map.c_str());
         put("%10s %8s %6s  %-10s %s\n", "packed", "size", "bpb", "address", "symbol");
@@ -795,29 +836,39 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
 int pack_exe(const Options& o)
 {
     double t0 = now_s();
-    Bytes file;
-    if (!read_file(o.in, file)) refuse("cannot read %s", o.in.c_str());
+    Bytes file = read_input(o.in);
     PeImage pe = parse_pe(file);
+    // everything that can fail on the command line's files fails before any output is written
+    std::vector<Symbol> map_symbols;
+    if (!o.map.empty()) map_symbols = parse_map(o.map);
+    // the yardstick, computed from the input in memory (the output may replace the input file)
+    auto lzma = std::async(std::launch::async, raw_lzma, std::cref(file));
     Stubs stubs = load_stubs();
-    Streams streams = build_streams(pe);
-    Coded coded = model_search(streams, o);
-    coded.t_pack = now_s() - t0;
-    verify(coded, streams, pe);
-    Layout layout = build_layout(pe, streams, coded, stubs);
+    // The stream holds resource RVAs, which depend on the layout's shift, which depends on
+    // the compressed size: with resources, code again until the shift holds (it only grows,
+    // in 64 KB steps).
+    uint32_t shift = 0;
+    Streams streams;
+    Coded coded;
+    Layout layout;
+    for (int round = 0;; round++) {
+        streams = build_streams(pe, shift);
+        coded = model_search(streams, o);
+        coded.t_pack = now_s() - t0;
+        verify(coded, streams);
+        layout = build_layout(pe, streams, coded, stubs, shift);
+        if (!pe.dir_rva[2] || layout.shift == shift) break;
+        if (round == 4) throw std::runtime_error("internal error: resource layout does not settle");
+        shift = layout.shift;
+    }
     Bytes out = write_headers(pe, layout, stubs);
-    write_file(o.out, out);
-    Report r = make_report(o, pe, file, out, streams, coded, layout, stubs);
+    Report r =
+        make_report(o, pe, file, out, streams, coded, layout, stubs, map_symbols, lzma.get());
+    std::vector<Output> outputs{{o.out, out}};
+    if (!o.report.empty()) outputs.push_back({o.report, to_bytes(r.head + "\n" + r.text)});
+    if (!o.json.empty()) outputs.push_back({o.json, to_bytes(r.json)});
+    write_outputs(outputs);
     fputs(r.head.c_str(), stdout);
-    if (!o.report.empty()) {
-        std::ofstream f(o.report);
-        f << r.head << "\n" << r.text;
-        if (!f) refuse("cannot write %s", o.report.c_str());
-    }
-    if (!o.json.empty()) {
-        std::ofstream f(o.json);
-        f << r.json;
-        if (!f) refuse("cannot write %s", o.json.c_str());
-    }
     if (o.verbose) fputs(r.text.c_str(), stderr);
     return 0;
 }
@@ -852,7 +903,7 @@ int main(int argc, char** argv)
         else if (a == "-v" || a == "--verbose")
             o.verbose = true;
         else if (a == "--search")
-            o.search = atof(next().c_str());
+            o.search = pack::parse_seconds("--search", next());
         else if (!a.empty() && a[0] == '-')
             pack::usage();
         else if (o.in.empty())

@@ -49,7 +49,29 @@ void put32(Bytes& b, uint32_t v)
     for (int i = 0; i < 4; i++) b.push_back((uint8_t)(v >> (8 * i)));
 }
 
-uint32_t align_up(uint32_t v, uint32_t a) { return (v + a - 1) / a * a; }
+uint32_t align_up(uint32_t v, uint32_t a)
+{
+    // callers pass checked alignments; 64-bit so that no value wraps round to 0
+    uint64_t r = ((uint64_t)v + a - 1) / a * a;
+    if (r > 0xFFFFFFFFu) refuse("malformed PE: size 0x%x does not align to 0x%x", v, a);
+    return (uint32_t)r;
+}
+
+std::string printable_name(const uint8_t* raw, size_t n, uint32_t index)
+{
+    std::string r;
+    for (size_t i = 0; i < n && raw[i]; i++) {
+        if (raw[i] >= 0x20 && raw[i] < 0x7F && raw[i] != '\\')
+            r += (char)raw[i];
+        else {
+            char b[8];
+            snprintf(b, sizeof b, "\\x%02x", raw[i]);
+            r += b;
+        }
+    }
+    if (r.empty()) r = "#" + std::to_string(index + 1);
+    return r;
+}
 
 bool is_code_section(uint32_t characteristics) { return (characteristics & 0x20000020) != 0; }
 
@@ -106,24 +128,30 @@ void check_directories(PeImage& pe)
 {
     if (pe.sec_align != 0x1000)
         refuse("unsupported SectionAlignment 0x%x (need 0x1000)", pe.sec_align);
+    // PE format: a power of two from 512 up to SectionAlignment (a larger or odd value also
+    // made the raw-size arithmetic wrap)
+    if (pe.file_align < 0x200 || pe.file_align > pe.sec_align ||
+        (pe.file_align & (pe.file_align - 1)))
+        refuse("unsupported FileAlignment 0x%x (need a power of two from 0x200 to 0x%x)",
+               pe.file_align, pe.sec_align);
     // (pefile flags sections over 256 MB; the model memory comes on top)
     if (pe.size_image == 0 || pe.size_image > (192u << 20))
         refuse("image too large: SizeOfImage 0x%x (at most 192 MB)", pe.size_image);
     if (pe.base % 0x10000) refuse("ImageBase 0x%x is not a multiple of 64 KB", pe.base);
     if (pe.dir_size[0] && pe.dir_rva[0]) refuse("input has exports; exports cannot be packed");
-    if (pe.dir_rva[9] && pe.dir_size[9])
-        refuse("input has a TLS directory (TLS callbacks are not supported)");
-    if (pe.dir_rva[14] && pe.dir_size[14]) refuse("input is a .NET (CLR) image");
-    if (pe.dir_rva[13] && pe.dir_size[13]) refuse("input has delay-load imports (not supported)");
+    // the loaders find these by their RVA alone (a Size of 0 does not switch them off)
+    if (pe.dir_rva[9]) refuse("input has a TLS directory (TLS callbacks are not supported)");
+    if (pe.dir_rva[14]) refuse("input is a .NET (CLR) image");
+    if (pe.dir_rva[13]) refuse("input has delay-load imports (not supported)");
     if (pe.dir_rva[5] && pe.dir_size[5]) {
         if (pe.dll_ch & 0x0040)
             refuse("relocations needed: image is DYNAMIC_BASE with a relocation table; "
                    "link with -Wl,--disable-dynamicbase");
         pe.notes.push_back("relocation table dropped (the image keeps its preferred base)");
     }
-    if (pe.dir_rva[2] && pe.dir_size[2])
-        pe.notes.push_back(
-            "resources are compressed: runtime FindResource works, icon/manifest are lost");
+    if (pe.dir_rva[2])
+        pe.notes.push_back("resources are compressed: FindResource, LoadResource and LoadString "
+                           "work once the exe runs; icon, manifest and version info are lost");
     if (pe.dir_rva[10] && pe.dir_size[10]) pe.notes.push_back("load config directory dropped");
 }
 
@@ -135,9 +163,8 @@ void read_sections(const Bytes& f, PeImage& pe, uint32_t nsec, uint32_t st)
         uint32_t o = st + 40 * i;
         Section s;
         if (o + 40 > f.size()) refuse("truncated or malformed PE (section table)");
-        char nm[9] = {};
-        memcpy(nm, &f[o], 8);
-        s.name = nm;
+        s.name = printable_name(&f[o], 8, i);
+        const char* nm = s.name.c_str();
         s.vsize = rd32(f, o + 8);
         s.rva = rd32(f, o + 12);
         s.rawsize = rd32(f, o + 16);
@@ -148,10 +175,10 @@ void read_sections(const Bytes& f, PeImage& pe, uint32_t nsec, uint32_t st)
         if (expect && s.rva != expect) refuse("malformed PE: section %s is not contiguous", nm);
         if ((uint64_t)s.rva + s.vsize > pe.size_image)
             refuse("malformed PE: section %s beyond SizeOfImage", nm);
-        if (s.rawsize &&
-            ((uint64_t)s.rawptr +
-                 std::min(s.rawsize, align_up(s.vsize, pe.file_align ? pe.file_align : 1)) >
-             f.size()))
+        // the loader maps the raw data up to the aligned virtual size; the packer copies
+        // min(raw, virtual) bytes: both must lie in the file (64-bit sums: no wrap)
+        uint64_t mapped = std::min<uint64_t>(s.rawsize, (uint64_t)align_up(s.vsize, pe.file_align));
+        if (s.rawsize && (uint64_t)s.rawptr + mapped > f.size())
             refuse("truncated file: section %s data lies beyond the end of the file", nm);
         expect = s.rva + align_up(s.vsize, 0x1000);
         pe.secs.push_back(s);
@@ -167,6 +194,9 @@ void map_image(const Bytes& f, PeImage& pe)
     memcpy(pe.img.data(), f.data(), pe.size_headers);
     for (auto& s : pe.secs) {
         uint32_t n = std::min(s.rawsize, s.vsize);
+        if (n && (uint64_t)s.rawptr + n > f.size())
+            refuse("truncated file: section %s data lies beyond the end of the file",
+                   s.name.c_str());
         if (n) memcpy(&pe.img[s.rva], &f[s.rawptr], n);
     }
     bool ep_ok = false;
@@ -190,12 +220,15 @@ std::vector<std::pair<uint32_t, uint32_t>> read_imports(PeImage& pe)
         return s;
     };
     std::vector<std::pair<uint32_t, uint32_t>> zero;
-    if (!pe.dir_rva[1] || !pe.dir_size[1]) return zero;
+    // Windows and Wine walk the descriptors from the RVA whatever Size says, and stop at the
+    // first one without a name or an IAT
+    if (!pe.dir_rva[1]) return zero;
     uint32_t d = pe.dir_rva[1];
     for (;; d += 20) {
-        if (d + 20 > im.size()) refuse("malformed import table (descriptors)");
+        if ((uint64_t)d + 20 > im.size()) refuse("malformed import table (descriptors)");
         uint32_t oft = rd32(im, d), name = rd32(im, d + 12), ft = rd32(im, d + 16);
-        if (!oft && !name && !ft) break;
+        if (!name || !ft) break;
+        if (pe.imports.size() >= 4096) refuse("malformed import table (descriptors)");
         Import imp;
         imp.dll = istr(name, "DLL");
         if (imp.dll.empty()) refuse("malformed import table (empty DLL name)");
@@ -204,7 +237,7 @@ std::vector<std::pair<uint32_t, uint32_t>> read_imports(PeImage& pe)
         uint32_t th = oft ? oft : ft;
         uint32_t k = 0;
         for (;; k++) {
-            uint32_t e = rd32(im, th + 4 * k);
+            uint32_t e = rd32(im, (size_t)th + 4 * (size_t)k);
             if (!e) break;
             if (k > 65536) refuse("malformed import table (thunk list)");
             if (e & 0x80000000u) {
@@ -233,6 +266,48 @@ std::vector<std::pair<uint32_t, uint32_t>> read_imports(PeImage& pe)
 
 } // namespace
 
+void shift_resources(Bytes& img, uint32_t dir_rva, uint32_t delta)
+{
+    // IMAGE_RESOURCE_DIRECTORY: 16 bytes, then (named + id) entries of {name, offset}; an
+    // offset with the top bit set is a subdirectory, else a data entry {RVA, size, codepage,
+    // reserved}. Offsets are relative to the directory; only the data RVAs move.
+    std::vector<uint32_t> todo{0};
+    std::vector<bool> seen_dir, seen_data;
+    auto mark = [&](std::vector<bool>& seen, uint32_t off) {
+        if (seen.empty()) seen.assign(img.size() - dir_rva + 1, false);
+        if (seen[off]) return false;
+        seen[off] = true;
+        return true;
+    };
+    if (dir_rva >= img.size()) refuse("malformed resource directory (RVA 0x%x)", dir_rva);
+    size_t dirs = 0;
+    while (!todo.empty()) {
+        uint32_t off = todo.back();
+        todo.pop_back();
+        uint64_t at = (uint64_t)dir_rva + off;
+        if (at + 16 > img.size()) refuse("malformed resource directory (at 0x%x)", off);
+        if (!mark(seen_dir, off)) continue;
+        if (++dirs > 65536) refuse("malformed resource directory (too many directories)");
+        uint32_t n = rd16(img, at + 12) + rd16(img, at + 14);
+        for (uint32_t i = 0; i < n; i++) {
+            uint64_t e = at + 16 + 8 * (uint64_t)i;
+            if (e + 8 > img.size()) refuse("malformed resource directory (entries at 0x%x)", off);
+            uint32_t child = rd32(img, e + 4);
+            if (child & 0x80000000u) {
+                todo.push_back(child & 0x7FFFFFFFu);
+                continue;
+            }
+            uint64_t data = (uint64_t)dir_rva + child;
+            if (data + 16 > img.size()) refuse("malformed resource directory (data entry)");
+            if (!mark(seen_data, child)) continue; // shared by two names: moved once
+            uint32_t rva = rd32(img, data), size = rd32(img, data + 4);
+            if ((uint64_t)rva + size > img.size())
+                refuse("malformed resource directory (data at RVA 0x%x outside the image)", rva);
+            wr32(img, data, rva + delta);
+        }
+    }
+}
+
 PeImage parse_pe(const Bytes& f)
 {
     PeImage pe;
@@ -247,7 +322,8 @@ PeImage parse_pe(const Bytes& f)
     // The stub rebuilds every IAT from the name list: the original import
     // structures would be dead weight in the compressed image.
     for (auto& z : zero)
-        for (uint32_t i = z.first; i < z.first + z.second && i < pe.img.size(); i++) pe.img[i] = 0;
+        for (uint64_t i = z.first; i < (uint64_t)z.first + z.second && i < pe.img.size(); i++)
+            pe.img[i] = 0;
     return pe;
 }
 

@@ -26,6 +26,10 @@ void wr32(Bytes& b, size_t o, uint32_t v);
 void put32(Bytes& b, uint32_t v);
 uint32_t align_up(uint32_t v, uint32_t a);
 
+// A section name as it may be printed: printable ASCII kept, other bytes as \xNN, an
+// empty name as "#N" (its 1-based index).
+std::string printable_name(const uint8_t* raw, size_t n, uint32_t index);
+
 struct Section {
     std::string name;
     uint32_t vsize, rva, rawsize, rawptr, ch;
@@ -51,6 +55,10 @@ struct PeImage {
 
 // Parse and check everything; refuse what cannot be packed correctly.
 PeImage parse_pe(const Bytes& f);
+
+// Add delta to the RVA of every resource data entry of the directory at dir_rva in img
+// (the packed exe's image base is lower than the input's by delta). Refuses a malformed tree.
+void shift_resources(Bytes& img, uint32_t dir_rva, uint32_t delta);
 
 bool is_code_section(uint32_t characteristics);
 
