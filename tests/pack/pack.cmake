@@ -11,7 +11,7 @@ set(PACK_TEST_ENV "PACK_BIN=${CMAKE_BINARY_DIR}/pack;PACK_FIXTURES=${CMAKE_BINAR
     "PACK_BUILD_DIR=${CMAKE_BINARY_DIR}")
 add_test(NAME pack_unit COMMAND pack_unit_tests)
 add_test(NAME pack_cli COMMAND ${HOST_PYTHON} -m unittest -v test_pack.ModelOnly test_pack.BadInputs
-    test_pack.Hardening test_pack.PackedOutput WORKING_DIRECTORY ${PACK_TEST_DIR})
+    test_pack.Hardening test_pack.Determinism test_pack.PackedOutput WORKING_DIRECTORY ${PACK_TEST_DIR})
 add_test(NAME pack_wine COMMAND ${HOST_PYTHON} -m unittest -v test_pack.WineFixtures
     test_pack.WineHardening test_pack.StubCorpus WORKING_DIRECTORY ${PACK_TEST_DIR})
 set_tests_properties(pack_cli pack_wine PROPERTIES ENVIRONMENT "${PACK_TEST_ENV}" TIMEOUT 900)

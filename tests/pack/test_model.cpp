@@ -152,8 +152,17 @@ TEST(PackModel, Compresses)
 TEST(PackModel, SearchedConfigRoundTrip)
 {
     Bytes s = synth_x86(6000, 3);
-    PkCfg c = pk::search(s.data(), 0, (uint32_t)s.size(), pk::default_cfg(true), 18, 1.0, false);
+    uint64_t bits = 0, bits2 = 0, bits0 = 0;
+    PkCfg c =
+        pk::search(s.data(), 0, (uint32_t)s.size(), pk::default_cfg(true), 18, 60, false, &bits);
     Bytes cb = pk::cfg_bytes(c);
+    // deterministic: the same budget finds the same config; never worse than the start
+    PkCfg again =
+        pk::search(s.data(), 0, (uint32_t)s.size(), pk::default_cfg(true), 18, 60, false, &bits2);
+    EXPECT_EQ(pk::cfg_bytes(again), cb);
+    EXPECT_EQ(bits, bits2);
+    pk::search(s.data(), 0, (uint32_t)s.size(), pk::default_cfg(true), 18, 1, false, &bits0);
+    EXPECT_LE(bits, bits0);
     PkCfg c2;
     ASSERT_EQ(pk_cfg_parse(&c2, cb.data()), (int)cb.size());
     std::vector<pk::Part> parts{{(uint32_t)s.size(), c2}};

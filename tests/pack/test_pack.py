@@ -121,7 +121,7 @@ class ModelOnly(unittest.TestCase):
 
     def test_searched_roundtrip(self):
         fast = self.roundtrip("x86", "--fast", "--x86")
-        searched = self.roundtrip("x86", "--x86", "--search", "2")
+        searched = self.roundtrip("x86", "--x86", "--search", "40")
         self.assertLessEqual(searched, fast + 8)
 
 
@@ -412,6 +412,66 @@ class Hardening(unittest.TestCase):
         self.assertEqual(stat.S_IMODE(os.stat(out).st_mode), 0o750)
 
 
+class Determinism(unittest.TestCase):
+    """Issue 17 item 1: the same input gives the same bytes at any load (the search used to
+    stop at a time budget, so a busy machine got another model and another exe)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="pack-det-")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def pack_twice(self, *args):
+        """Pack once on a quiet machine and once under a parallel CPU load; both results."""
+        results = []
+        for loaded in (False, True):
+            hogs = []
+            if loaded:
+                hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+                        for _ in range(2 * (os.cpu_count() or 2))]
+            try:
+                out = os.path.join(self.tmp, f"out{int(loaded)}.exe")
+                r = run_pack(*args, "-o", out, "--json", out + ".json")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with open(out, "rb") as f, open(out + ".json") as g:
+                    figures = json.load(g)
+                    del figures["pack_seconds"], figures["output"]
+                    results.append((f.read(), figures))
+            finally:
+                for h in hogs:
+                    h.kill()
+                    h.wait()
+        return results
+
+    def test_same_bytes_under_load(self):
+        for extra in ([], ["--search", "4"], ["--search", "40"]):
+            with self.subTest(extra=extra):
+                (exe0, js0), (exe1, js1) = self.pack_twice(fixture("fixture_big"), *extra)
+                self.assertEqual(exe0, exe1)
+                self.assertEqual(js0, js1)
+
+    def test_model_only_under_load(self):
+        p = os.path.join(self.tmp, "x86.bin")
+        with open(p, "wb") as f:
+            f.write(synth_x86(30000, 9))
+        lines = []
+        for loaded in (False, True):
+            hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+                    for _ in range(2 * (os.cpu_count() or 2))] if loaded else []
+            try:
+                r = run_pack("--model-only", p, "--x86", "--search", "40")
+            finally:
+                for h in hogs:
+                    h.kill()
+                    h.wait()
+            self.assertEqual(r.returncode, 0, r.stderr)
+            lines.append(re.search(r"compressed (\d+) bytes \(\+(\d+)", r.stdout).groups())
+        self.assertEqual(lines[0], lines[1])
+
+
 def stat_is_char(path):
     return stat.S_ISCHR(os.stat(path).st_mode)
 
@@ -461,7 +521,7 @@ def pack_fixtures(tmp):
         rep = out + ".report.txt"
         js = out + ".pack.json"
         # the small fixture with the default model, the big one with a short search
-        extra = ["--fast"] if name == "fixture" else ["--search", "4"]
+        extra = ["--fast"] if name == "fixture" else ["--search", "30"]
         r = run_pack(fixture(name), "-o", out, "--map", fixture(name, ".map"), "--report", rep,
                      "--json", js, *extra)
         results[name] = (r, out, rep, js)
@@ -683,7 +743,7 @@ class StubCorpus(WineRuns, unittest.TestCase):
             src = os.path.join(cls.tmp, kind + ".exe")
             with open(src, "wb") as f:
                 f.write(data)
-            for mode, extra in (("fast", ["--fast"]), ("search", ["--search", "1"])):
+            for mode, extra in (("fast", ["--fast"]), ("search", ["--search", "30"])):
                 out = os.path.join(cls.tmp, f"{kind}.{mode}.packed.exe")
                 r = run_pack(src, "-o", out, *extra)
                 cls.cases.append((kind, mode, src, out, r))

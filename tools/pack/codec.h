@@ -84,6 +84,22 @@ static inline const float* cost_table()
     return t;
 }
 
+// -log2(i / 4096) in 1/65536 bit: the search compares integers, so its choices do not depend
+// on float summation order (and so never on the compiler or the machine).
+constexpr uint64_t BIT_ONE = 65536;
+static inline const uint32_t* fixed_cost_table()
+{
+    static uint32_t t[4097];
+    static bool init = false;
+    if (!init) {
+        for (int i = 1; i <= 4096; i++)
+            t[i] = (uint32_t)std::lround(-std::log2(i / 4096.0) * BIT_ONE);
+        t[0] = 12 * BIT_ONE;
+        init = true;
+    }
+    return t;
+}
+
 // Encode the concatenated parts of data. cost (optional) gets bits per byte.
 inline std::vector<uint8_t> encode(const uint8_t* data, const std::vector<Part>& parts,
                                    uint32_t tbits, std::vector<float>* cost = nullptr)
@@ -147,7 +163,7 @@ struct Evaluator {
     Evaluator(const uint8_t* d, uint32_t s, uint32_t l, uint32_t tb)
         : data(d), start(s), len(l), tbits(tb), mem(mem_size(tb, s + l))
     {}
-    double operator()(const PkCfg& c)
+    uint64_t operator()(const PkCfg& c)
     {
         memset(mem.p.get(), 0, mem_size(tbits, start + len));
         PkModel m;
@@ -155,8 +171,8 @@ struct Evaluator {
         memcpy(m.buf, data, start);
         m.pos = start;
         pk_part(&m, &c, 0);
-        const float* ct = cost_table();
-        double bits = 0;
+        const uint32_t* ct = fixed_cost_table();
+        uint64_t bits = 0;
         for (uint32_t i = 0; i < len; i++) {
             int ch = data[start + i];
             for (int j = 7; j >= 0; j--) {
@@ -170,30 +186,30 @@ struct Evaluator {
     }
 };
 
-// Greedy search (Crinkler-style): add masks that help, drop masks that do not,
-// then coordinate descent on the parameters; stops at the time budget.
+// Greedy search (Crinkler-style): coordinate descent on the parameters, drop masks
+// that do not help, toggle the x86 context, add masks that help; up to 3 rounds or
+// max_evals codings of the part. Deterministic: the same input and budget give the same
+// config on any machine at any load (no clock, integer costs, a fixed candidate order).
 inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg best, uint32_t tbits,
-                    double seconds, bool verbose, double* best_bits = nullptr)
+                    int max_evals, bool verbose, uint64_t* best_bits = nullptr)
 {
-    using clk = std::chrono::steady_clock;
-    auto t0 = clk::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(clk::now() - t0).count(); };
+    auto t0 = std::chrono::steady_clock::now(); // for the verbose line only
     Evaluator ev(data, start, len, tbits);
-    double bc = ev(best);
+    uint64_t bc = ev(best);
     int evals = 1;
+    auto spent = [&] { return evals >= max_evals; };
     auto tryc = [&](const PkCfg& c) {
-        double v = ev(c);
+        uint64_t v = ev(c);
         evals++;
-        if (v < bc - 0.5) {
+        if (v + BIT_ONE / 2 < bc) { // at least half a bit better: no flip-flop on noise
             bc = v;
             best = c;
             return true;
         }
         return false;
     };
-    double per_eval = elapsed();
-    if (seconds > 0 && len > 0) {
-        // masks in an order that puts the likely useful ones FIRST_MASKS
+    if (max_evals > 1 && len > 0) {
+        // masks in an order that puts the likely useful ones first
         std::vector<uint8_t> cand;
         static const uint8_t FIRST_MASKS[] = {
             0x01, 0x03, 0x07, 0x0F, 0x1F, 0x3F, 0x7F, 0xFF, 0x02, 0x04, 0x08, 0x05, 0x06,
@@ -221,25 +237,25 @@ inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg bes
             static const uint8_t MIX_SELECTORS[] = {0, 1, 2, 3, 4, 5};
             static const uint8_t MATCH_LENGTHS[] = {0, 4, 5, 6, 8, 12, 16};
             for (uint8_t v : LIMITS) {
-                if (elapsed() > seconds) break;
+                if (spent()) break;
                 PkCfg c = best;
                 c.limit = v;
                 improved |= tryc(c);
             }
             for (uint8_t v : RATES) {
-                if (elapsed() > seconds) break;
+                if (spent()) break;
                 PkCfg c = best;
                 c.lr = v;
                 improved |= tryc(c);
             }
             for (uint8_t v : MIX_SELECTORS) {
-                if (elapsed() > seconds) break;
+                if (spent()) break;
                 PkCfg c = best;
                 c.mix[0] = v;
                 improved |= tryc(c);
             }
             for (uint8_t v : MIX_SELECTORS) {
-                if (elapsed() > seconds) break;
+                if (spent()) break;
                 PkCfg c = best;
                 c.mix[1] = v;
                 improved |= tryc(c);
@@ -247,16 +263,16 @@ inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg bes
             {
                 PkCfg c = best;
                 c.mix[1] = 0xFF;
-                if (elapsed() < seconds) improved |= tryc(c);
+                if (!spent()) improved |= tryc(c);
             }
             for (uint8_t v : MATCH_LENGTHS) {
-                if (elapsed() > seconds) break;
+                if (spent()) break;
                 PkCfg c = best;
                 c.mml = v;
                 improved |= tryc(c);
             }
             // drop
-            for (int i = 0; i < best.n && elapsed() < seconds; i++) {
+            for (int i = 0; i < best.n && !spent(); i++) {
                 PkCfg c = best;
                 for (int j = i; j + 1 < c.n; j++) c.mask[j] = c.mask[j + 1];
                 auto drop = [i](uint16_t m) {
@@ -270,14 +286,14 @@ inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg bes
                 }
             }
             // models that see the x86 parser state
-            for (int i = 0; i < best.n && elapsed() < seconds; i++) {
+            for (int i = 0; i < best.n && !spent(); i++) {
                 PkCfg c = best;
                 c.xmask ^= (uint16_t)(1 << i);
                 improved |= tryc(c);
             }
             // add / replace
             for (uint8_t mk : cand) {
-                if (elapsed() > seconds) break;
+                if (spent()) break;
                 bool have = false;
                 for (int i = 0; i < best.n; i++) have |= best.mask[i] == mk;
                 if (have) continue;
@@ -290,8 +306,9 @@ inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg bes
         }
     }
     if (verbose)
-        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs (%.3fs each): %.0f bytes\n", len,
-                evals, elapsed(), per_eval, bc / 8);
+        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs: %.0f bytes\n", len, evals,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                (double)bc / BIT_ONE / 8);
     if (best_bits) *best_bits = bc;
     return best;
 }

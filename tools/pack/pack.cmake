@@ -97,8 +97,8 @@ add_custom_target(pack_fixtures ALL DEPENDS ${PACK_FIXTURE_OUTPUTS})
 # OUT.report.txt, the same figures as JSON in OUT.pack.json; the target is
 # <name of OUT>_packed (intro.exe -> intro_packed).
 # DEPENDS: targets that produce IN/MAP when they come from another directory or
-# an ExternalProject.  INTRO_PACK_ARGS adds options, e.g. --fast (no model
-# search, ~0.1 s instead of ~20 s) or --search 60.
+# an ExternalProject.  INTRO_PACK_ARGS adds options, e.g. --search 500 (a
+# deterministic model search of 500 codings per part; none by default).
 set(INTRO_PACK_ARGS "" CACHE STRING "extra arguments for pack in intro_pack()")
 function(intro_pack IN OUT MAP)
     cmake_parse_arguments(PARSE_ARGV 3 _ip "" "" "DEPENDS")

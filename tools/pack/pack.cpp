@@ -1,8 +1,7 @@
 // pack - executable packer for the intro (32-bit PE, no relocations).
 //
-//   pack IN.exe -o OUT.exe [--map FILE.map] [--report FILE] [--json FILE] [--fast]
-//        [--search SECONDS] [-v]
-//   pack --model-only FILE [--x86] [--fast] [--search SECONDS]
+//   pack IN.exe -o OUT.exe [--map FILE.map] [--report FILE] [--json FILE] [--search EVALS] [-v]
+//   pack --model-only FILE [--x86] [--search EVALS]
 //
 // Output layout (kkrunchy-like, but W^X sections so that pefile raises no
 // "RWX section" warning):
@@ -134,51 +133,54 @@ LzmaFigures raw_lzma(const Bytes& data)
 
 struct Options {
     std::string in, out, map, report, json;
-    bool model_only = false, x86 = false, fast = false, verbose = false;
-    double search = -1;
+    bool model_only = false, x86 = false, verbose = false;
+    int search = 0; // model search: codings per part (0: the default configs as they are)
 };
 
 [[noreturn]] void usage()
 {
     fprintf(stderr, "usage: pack IN.exe -o OUT.exe [--map FILE.map] [--report FILE] [--json FILE] "
-                    "[--fast] [--search SECONDS]\n"
-                    "       pack --model-only FILE [--x86] [--fast] [--search SECONDS]\n");
+                    "[--search EVALS] [-v]\n"
+                    "       pack --model-only FILE [--x86] [--search EVALS]\n");
     exit(1);
 }
 
-// A command-line number: all of the text, finite, at least 0.
-double parse_seconds(const char* option, const std::string& text)
+// A command-line count: all of the text, a whole number from 0 to 100000.
+int parse_count(const char* option, const std::string& text)
 {
     char* end = nullptr;
     errno = 0;
-    double v = strtod(text.c_str(), &end);
-    if (text.empty() || *end || errno == ERANGE || !std::isfinite(v) || v < 0) {
-        fprintf(stderr, "pack: %s: '%s' is not a number of seconds (0 or more)\n", option,
-                text.c_str());
+    long v = strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end || errno == ERANGE || v < 0 || v > 100000) {
+        fprintf(stderr, "pack: %s: '%s' is not a count from 0 to 100000\n", option, text.c_str());
         exit(1);
     }
-    return v;
+    return (int)v;
 }
 
+// The config of each part: the defaults, or what `evals` codings of a deterministic
+// search find. The parts are searched in parallel; each search sees only its own part (and
+// the history before it), so the result does not depend on the threads' timing.
 std::vector<pk::Part> search_parts(const Bytes& stream,
                                    const std::vector<std::pair<uint32_t, bool>>& plens,
-                                   uint32_t tbits, double budget, bool verbose)
+                                   uint32_t tbits, int evals, bool verbose)
 {
     std::vector<pk::Part> parts;
-    uint32_t total = 0, start = 0;
-    for (auto& p : plens) total += p.first;
+    std::vector<std::future<PkCfg>> found;
+    uint32_t start = 0;
     for (auto& p : plens) {
         pk::Part part;
         part.len = p.first;
         part.cfg = pk::default_cfg(p.second);
-        double share = total ? budget * p.first / total : 0;
-        // search with a smaller table: faster, and the choices carry over
-        if (budget > 0)
-            part.cfg = pk::search(stream.data(), start, p.first, part.cfg, std::min(tbits, 21u),
-                                  share, verbose);
         parts.push_back(part);
+        // search with a smaller table: faster, and the choices carry over
+        if (evals > 0)
+            found.push_back(std::async(std::launch::async, pk::search, stream.data(), start,
+                                       p.first, part.cfg, std::min(tbits, 21u), evals, verbose,
+                                       nullptr));
         start += p.first;
     }
+    for (size_t k = 0; k < found.size(); k++) parts[k].cfg = found[k].get();
     return parts;
 }
 
@@ -191,8 +193,7 @@ int model_only(const Options& o)
     if (o.x86) pk_x86(stream.data(), (uint32_t)stream.size(), 0, (uint32_t)stream.size(), 0);
     uint32_t n = (uint32_t)stream.size();
     uint32_t tbits = pk::choose_tbits(n);
-    double budget = o.fast ? 0 : (o.search >= 0 ? o.search : 10);
-    auto parts = search_parts(stream, {{n, o.x86}}, tbits, budget, o.verbose);
+    auto parts = search_parts(stream, {{n, o.x86}}, tbits, o.search, o.verbose);
     Bytes comp = pk::encode(stream.data(), parts, tbits);
     double t1 = now_s();
     Bytes back = pk::decode(comp.data(), comp.size(), parts, tbits);
@@ -349,8 +350,7 @@ Coded model_search(const Streams& s, const Options& o)
 {
     Coded c;
     c.tbits = pk::choose_tbits((uint32_t)s.stream.size());
-    double budget = o.fast ? 0 : (o.search >= 0 ? o.search : 20);
-    c.parts = search_parts(s.stream, s.part_lens, c.tbits, budget, o.verbose);
+    c.parts = search_parts(s.stream, s.part_lens, c.tbits, o.search, o.verbose);
     c.comp = pk::encode(s.stream.data(), c.parts, c.tbits, &c.cost);
     return c;
 }
@@ -899,11 +899,11 @@ int main(int argc, char** argv)
         } else if (a == "--x86")
             o.x86 = true;
         else if (a == "--fast")
-            o.fast = true;
+            o.search = 0; // the default since the search became optional; kept for scripts
         else if (a == "-v" || a == "--verbose")
             o.verbose = true;
         else if (a == "--search")
-            o.search = pack::parse_seconds("--search", next());
+            o.search = pack::parse_count("--search", next());
         else if (!a.empty() && a[0] == '-')
             pack::usage();
         else if (o.in.empty())
