@@ -686,10 +686,28 @@ class WineHardening(WineRuns, unittest.TestCase):
             f.write(patched(exe, [(dd + 8 + 4, "<I", 0)]))
         cls.cases["imports_size0"] = p
         cls.packed = {}
-        for name, src in cls.cases.items():
+        for name, src in list(cls.cases.items()) + [("memory", fixture("fixture_mem"))]:
             out = os.path.join(cls.tmp, name + ".packed.exe")
             cls.packed[name] = (run_pack(src, "-o", out, "--fast"), out)
         cls.wine_session = WineSession()
+
+    def test_model_memory_is_freed(self):
+        # issue 17 item 4: the model's arena (hash table, mixers, history) was part of the
+        # image and stayed for the whole run; at the original entry point the packed exe's
+        # working set and commit must be within 1 MB of the unpacked one's
+        r, out = self.packed["memory"]
+        self.assertEqual(r.returncode, 0, r.stderr)
+        pattern = rb"working set (\d+) KB \(peak (\d+) KB\), commit (\d+) KB"
+        rc0, out0 = self.wine(fixture("fixture_mem"))
+        rc1, out1 = self.wine(out)
+        self.assertEqual(rc1, rc0)
+        self.assertEqual(out1.split(b";")[0], out0.split(b";")[0])
+        ws0, peak0, commit0 = map(int, re.search(pattern, out0).groups())
+        ws1, peak1, commit1 = map(int, re.search(pattern, out1).groups())
+        print(f"\nunpacked: working set {ws0} KB, commit {commit0} KB; packed: working set "
+              f"{ws1} KB (peak {peak1} KB while unpacking), commit {commit1} KB", file=sys.stderr)
+        self.assertLess(ws1, ws0 + 1024)
+        self.assertLess(commit1, commit0 + 1024)
 
     def test_packed_runs_like_unpacked(self):
         for name, src in self.cases.items():

@@ -91,6 +91,8 @@ pack_fixture(fixture)
 pack_fixture(fixture_big DEFINES -DBIG=1)
 # a string table and an RCDATA resource, read back with LoadStringA / LoadResource
 pack_fixture(fixture_res DEFINES -DRES=1 RC fixture.rc)
+# prints the process's working set and commit at the original entry point
+pack_fixture(fixture_mem DEFINES -DMEMCHECK=1)
 add_custom_target(pack_fixtures ALL DEPENDS ${PACK_FIXTURE_OUTPUTS})
 
 # intro_pack(IN OUT MAP [DEPENDS target...]): OUT is the packed IN; report in

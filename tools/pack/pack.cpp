@@ -13,7 +13,8 @@
 //                 (code) or RW (data) sections without file data, at their
 //                 original RVA + D; ImageBase is lowered by D (a 64 KB multiple)
 //                 so every original address stays the same: no relocations
-//   .bss     RW   stage 2 runs here | stage-1 counters | model memory + history
+//   .bss     RW   stage 2 runs here | stage-1 counters (the model memory is allocated
+//                 by stage 2 and freed before the original entry point)
 // Start-up: stage 1 VirtualProtects and decodes stage 2, which makes the
 // original range RWX, decodes the stream, copies the segments, undoes the x86
 // filter, fills the IATs, sets every original section's own protection and
@@ -234,7 +235,7 @@ Stubs load_stubs()
 {
     Stubs s;
     // stage 2 (stage2.asm): flat and position-independent like stage 1; its
-    // parameter block follows 'PKST': stream, model memory, stage 1's block,
+    // parameter block follows 'PKST': stream, model memory size, stage 1's block,
     // then the tables pack copies from model.h (PK_OP1, PK_OP2, squash knots)
     s.stage2.flat.assign(pack_stub_bin, pack_stub_bin + sizeof pack_stub_bin);
     for (size_t i = 0; i + 16 + 128 + 64 + 66 <= s.stage2.flat.size(); i += 4)
@@ -393,6 +394,7 @@ struct Layout {
     Bytes s2c;                                      // ... compressed with the stage-1 model
     size_t meta_size = 0;
     uint32_t mem_rva = 0, mem_size = 0, size_image = 0;
+    uint32_t model_bytes = 0; // what stage 2 allocates for the model
 };
 
 uint32_t pack_rva(uint32_t off) { return 0x1000 + off; }
@@ -465,7 +467,7 @@ Bytes stage2_metadata(const PeImage& pe, const Streams& s, const Coded& c, uint3
 }
 
 // .pack raw: stage 1 | import table | stage 2 + metadata (compressed) | stream
-// .bss: stage 2 (runs there) | stage-1 counters | model memory + history
+// .bss: stage 2 (runs there) | stage-1 counters; the model memory is VirtualAlloc'd
 // The shift D is the smallest 64 KB multiple (at least min_shift) that leaves room below
 // the original first section for .pack.
 Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const Stubs& stubs,
@@ -534,8 +536,10 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     l.mem_rva = l.shift + align_up(pe.size_image, SECTION_ALIGN);
     uint32_t s2_va = l.base + l.mem_rva;
     uint32_t tab_va = s2_va + align_up((uint32_t)s2.size(), SECTION_ALIGN);
-    uint32_t model_va = tab_va + align_up(PK_S1_ENTRIES * 2, SECTION_ALIGN);
-    l.mem_size = align_up((model_va - s2_va) + pk::mem_size(c.tbits, total), SECTION_ALIGN);
+    // the model memory is not in the image: stage 2 allocates it and frees it before the
+    // intro starts
+    l.model_bytes = pk::mem_size(c.tbits, total);
+    l.mem_size = align_up((tab_va - s2_va) + PK_S1_ENTRIES * 2, SECTION_ALIGN);
     l.size_image = l.mem_rva + l.mem_size;
     if ((uint64_t)l.base + l.size_image > 0x7FFF0000ull)
         refuse("image too large: packed image would exceed 2 GB");
@@ -546,7 +550,7 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     memcpy(&s2[p2 + 16 + 128], PK_OP2, sizeof PK_OP2);
     for (int k = 0; k <= 32; k++)
         wr16(s2, p2 + 16 + 128 + 64 + 2 * k, (uint16_t)pk_squash((k - 16) * 128));
-    wr32(s2, p2 + 8, model_va);
+    wr32(s2, p2 + 8, l.model_bytes);
     // stage 1's parameter block (stage 2 reads the IAT pointer and the two
     // strings there: stage1.asm keeps p_iat at +20, "kernel32.dll" at +28,
     // "VirtualProtect" right after it)

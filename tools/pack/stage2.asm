@@ -17,8 +17,10 @@
 ; segments out, undo the x86 filter, fill the IATs from the name list, set the
 ; original section protections.
 ;
-; Model state lives at the start of the zeroed model memory (p_mem; pack
-; reserves PK_MODEL_RESERVE bytes there), addressed from ebp = p_mem + 128.
+; Model state lives at the start of the model memory, which stage 2 takes from
+; VirtualAlloc (zeroed, p_mem bytes; pack reserves PK_MODEL_RESERVE bytes for the
+; state there), addressed from ebp = memory + 128, and gives back with
+; VirtualFree before it returns: the intro does not keep the packer's ~33 MB.
 BITS 32
 
 %assign _o -128
@@ -57,6 +59,7 @@ VAR S_par, 4        ; p_blob
 VAR S_gpa, 4
 VAR S_lla, 4
 VAR S_vp, 4
+VAR S_vf, 4
 VAR S_old, 4
 VAR S_n, 4          ; context models of the part
 VAR S_mask, 4       ; -> its masks
@@ -86,22 +89,36 @@ start:
     call .b
 .b: pop edi
     add edi, p_blob - .b
-    mov ebp, [edi + 4]
-    sub ebp, -128
-    mov [ebp + S_par], edi
     mov ebx, [edi + 8]              ; stage 1's parameter block
     mov ecx, [ebx + 20]             ; its IAT: GetModuleHandleA, GetProcAddress
-    mov eax, [ecx + 4]
-    mov [ebp + S_gpa], eax
+    push dword [ecx + 4]            ; GetProcAddress, until the state block exists
     lea eax, [ebx + 28]             ; "kernel32.dll"
     push eax
     call [ecx]
     xchg eax, esi                   ; kernel32
+    lea eax, [edi + s_va - p_blob]
+    push eax
+    push esi
+    call [esp + 8]                  ; GetProcAddress(kernel32, "VirtualAlloc")
+    push 4                          ; PAGE_READWRITE
+    push 0x3000                     ; MEM_COMMIT | MEM_RESERVE
+    push dword [edi + 4]            ; the model memory's size
+    push 0
+    call eax
+    xchg eax, ebp
+    sub ebp, -128
+    pop dword [ebp + S_gpa]
+    mov [ebp + S_par], edi
     lea eax, [edi + s_lla - p_blob]
     push eax
     push esi
     call [ebp + S_gpa]
     mov [ebp + S_lla], eax
+    lea eax, [edi + s_vf - p_blob]
+    push eax
+    push esi
+    call [ebp + S_gpa]
+    mov [ebp + S_vf], eax
     add ebx, 28 + 13                ; "VirtualProtect"
     push ebx
     push esi
@@ -617,7 +634,13 @@ start:
     dec edi
     jmp .pr
 .prd:
-    mov eax, [esi]                  ; original entry point
+    mov esi, [esi]                  ; original entry point (VirtualFree keeps esi)
+    push 0x8000                     ; MEM_RELEASE
+    push 0
+    lea eax, [ebp - 128]
+    push eax
+    call [ebp + S_vf]               ; the model memory, state block included, is gone
+    xchg eax, esi
     ret
 
 ; pk_squash(eax) for eax in -2047..2047 (every caller's range: model.h's
@@ -964,10 +987,12 @@ x86inv:
 isz:    db 0, 1, 2, 4, 3, 6, 4, 0   ; pk_x86_parse: IMM_SIZE[]
 f2tab:  db 0, 8, 9, 3               ; pk_x86_parse: "\0\10\11\3"
 s_lla:  db "LoadLibraryA", 0
+s_va:   db "VirtualAlloc", 0
+s_vf:   db "VirtualFree", 0
     align 4, db 0
 magic:  dd 0x54534B50               ; 'PKST': pack finds the block by this
 p_blob: dd 0                        ; metadata + compressed stream
-p_mem:  dd 0                        ; zeroed model memory
+p_mem:  dd 0                        ; bytes of model memory to allocate
 p_s1:   dd 0                        ; stage 1's parameter block (p_comp)
 p_op1:  times 128 db 0              ; pack copies model.h's PK_OP1 here
 p_op2:  times 64 db 0               ; ... PK_OP2
