@@ -19,6 +19,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -499,6 +500,37 @@ class WineSession:
         r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=timeout)
         return r.returncode, r.stdout
 
+    def run_box(self, exe, timeout=60):
+        """Run an exe that shows a message box (caption "Error"): wait for it, press Return in
+        it (xdotool, as tests/wine/wine_e2e.py does) and return (exit code, the box's text from
+        Wine's msgbox trace)."""
+        env = dict(self.env, WINEDEBUG="+msgbox")
+        err_path = exe + ".stderr"
+        with open(err_path, "wb") as err:
+            proc = subprocess.Popen(["wine", exe], env=env, stdout=subprocess.DEVNULL, stderr=err)
+            try:
+                t0 = time.time()
+                while time.time() - t0 < timeout and proc.poll() is None:
+                    found = subprocess.run(["xdotool", "search", "--name", "^Error$"], env=env,
+                                           capture_output=True, text=True).stdout.split()
+                    if found:
+                        time.sleep(0.5)
+                        for w in found:
+                            subprocess.run(["xdotool", "windowfocus", "--sync", w], env=env,
+                                           stderr=subprocess.DEVNULL)
+                            subprocess.run(["xdotool", "key", "Return"], env=env)
+                    try:
+                        proc.wait(timeout=0.5)
+                    except subprocess.TimeoutExpired:
+                        pass
+            finally:
+                if proc.poll() is None:
+                    proc.kill()
+                proc.wait()
+        with open(err_path, "rb") as f:
+            m = re.search(rb'trace:msgbox:MSGBOX_OnInit L"([^"]*)"', f.read())
+        return proc.returncode, m.group(1).decode() if m else None
+
 
 class WineRuns:
     """Mixin: cls.wine_session (a WineSession), cls.tmp removed at the end."""
@@ -708,6 +740,30 @@ class WineHardening(WineRuns, unittest.TestCase):
               f"{ws1} KB (peak {peak1} KB while unpacking), commit {commit1} KB", file=sys.stderr)
         self.assertLess(ws1, ws0 + 1024)
         self.assertLess(commit1, commit0 + 1024)
+
+    def test_missing_import_shows_a_box(self):
+        # issue 15 item 9: stage 2 checks LoadLibraryA / GetProcAddress; a missing DLL or
+        # function (or ordinal: its DLL is named) gives a message box naming it, then exit 1
+        import pefile
+        with open(fixture("fixture"), "rb") as f:
+            exe = f.read()
+        pe = pefile.PE(data=exe)
+        user32 = next(e for e in pe.DIRECTORY_ENTRY_IMPORT if e.dll.lower() == b"user32.dll")
+        ordinal_at = pe.get_offset_from_rva(user32.struct.OriginalFirstThunk)
+        cases = {"CharUpperX": exe.replace(b"CharUpperA", b"CharUpperX"),
+                 "USERXX.dll": exe.replace(b"USER32.dll", b"USERXX.dll"),
+                 "USER32.dll": patched(exe, [(ordinal_at, "<I", 0x80007FFF)])}
+        for name, data in cases.items():
+            with self.subTest(missing=name):
+                self.assertNotEqual(data, exe)
+                src = os.path.join(self.tmp, f"missing_{name}.exe")
+                with open(src, "wb") as f:
+                    f.write(data)
+                r = run_pack(src, "-o", src + ".packed.exe", "--fast")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                code, text = self.wine_session.run_box(src + ".packed.exe")
+                self.assertEqual(code, 1, "exit code 1 after the box")
+                self.assertEqual(text, name, "the box names what is missing")
 
     def test_packed_runs_like_unpacked(self):
         for name, src in self.cases.items():

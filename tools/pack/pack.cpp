@@ -467,7 +467,7 @@ Bytes stage2_metadata(const PeImage& pe, const Streams& s, const Coded& c, uint3
 }
 
 // .pack raw: stage 1 | import table | stage 2 + metadata (compressed) | stream
-// .bss: stage 2 (runs there) | stage-1 counters; the model memory is VirtualAlloc'd
+// .bss: stage 2's state | stage 2 (runs there) | stage-1 counters
 // The shift D is the smallest 64 KB multiple (at least min_shift) that leaves room below
 // the original first section for .pack.
 Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const Stubs& stubs,
@@ -534,12 +534,14 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     l.base = pe.base - l.shift;
     uint32_t total = (uint32_t)s.stream.size();
     l.mem_rva = l.shift + align_up(pe.size_image, SECTION_ALIGN);
-    uint32_t s2_va = l.base + l.mem_rva;
-    uint32_t tab_va = s2_va + align_up((uint32_t)s2.size(), SECTION_ALIGN);
-    // the model memory is not in the image: stage 2 allocates it and frees it before the
-    // intro starts
-    l.model_bytes = pk::mem_size(c.tbits, total);
-    l.mem_size = align_up((tab_va - s2_va) + PK_S1_ENTRIES * 2, SECTION_ALIGN);
+    // .bss: stage 2's state block (PK_MODEL_RESERVE zeroed bytes) | stage 2 | stage 1's
+    // counters. The model memory is not in the image: stage 2 allocates it and frees it
+    // before the intro starts.
+    uint32_t s2_va = l.base + l.mem_rva + PK_MODEL_RESERVE;
+    uint32_t tab_va = l.base + l.mem_rva +
+                      align_up(PK_MODEL_RESERVE + (uint32_t)s2.size(), SECTION_ALIGN);
+    l.model_bytes = pk::mem_size(c.tbits, total) - PK_MODEL_RESERVE;
+    l.mem_size = align_up((tab_va - l.base - l.mem_rva) + PK_S1_ENTRIES * 2, SECTION_ALIGN);
     l.size_image = l.mem_rva + l.mem_size;
     if ((uint64_t)l.base + l.size_image > 0x7FFF0000ull)
         refuse("image too large: packed image would exceed 2 GB");

@@ -17,10 +17,17 @@
 ; segments out, undo the x86 filter, fill the IATs from the name list, set the
 ; original section protections.
 ;
-; Model state lives at the start of the model memory, which stage 2 takes from
-; VirtualAlloc (zeroed, p_mem bytes; pack reserves PK_MODEL_RESERVE bytes for the
-; state there), addressed from ebp = memory + 128, and gives back with
-; VirtualFree before it returns: the intro does not keep the packer's ~33 MB.
+; The model memory (p_mem bytes: counters, match table, mixers, stretch table,
+; history) comes from VirtualAlloc and goes back with VirtualFree before stage 2
+; returns: the intro does not keep the packer's ~33 MB. The state block lives in
+; the PK_MODEL_RESERVE zeroed bytes of .bss in front of this code (stage 1
+; decodes stage 2 to .bss + PK_MODEL_RESERVE), addressed from ebp = block + 128.
+;
+; Every call that can fail for a reason outside the exe is checked: VirtualAlloc,
+; VirtualProtect, and LoadLibraryA / GetProcAddress for the intro's imports. On
+; failure `fail` shows a message box whose text is the name of what failed (the
+; DLL, the function, or for an import by ordinal its DLL) and exits with code 1.
+; The kernel32 functions stage 2 resolves for itself exist in every kernel32.
 BITS 32
 
 %assign _o -128
@@ -34,6 +41,7 @@ VAR S_w, 4          ; mixer weights
 VAR S_st, 4         ; stretch table
 VAR S_buf, 4        ; history
 VAR S_sh, 4         ; 32 - tbits
+VAR S_mem, 4        ; the model memory (VirtualAlloc)
 VAR S_salt, 4
 VAR S_pos, 4
 VAR S_c0, 4
@@ -60,6 +68,8 @@ VAR S_gpa, 4
 VAR S_lla, 4
 VAR S_vp, 4
 VAR S_vf, 4
+VAR S_k32, 4
+VAR S_dll, 4        ; the DLL being imported (named by a failed ordinal)
 VAR S_old, 4
 VAR S_n, 4          ; context models of the part
 VAR S_mask, 4       ; -> its masks
@@ -89,26 +99,17 @@ start:
     call .b
 .b: pop edi
     add edi, p_blob - .b
+    lea ebp, [edi - (p_blob - start) - 2048 + 128] ; the state block in front of this code
+    mov [ebp + S_par], edi
     mov ebx, [edi + 8]              ; stage 1's parameter block
     mov ecx, [ebx + 20]             ; its IAT: GetModuleHandleA, GetProcAddress
-    push dword [ecx + 4]            ; GetProcAddress, until the state block exists
+    mov eax, [ecx + 4]
+    mov [ebp + S_gpa], eax
     lea eax, [ebx + 28]             ; "kernel32.dll"
     push eax
     call [ecx]
     xchg eax, esi                   ; kernel32
-    lea eax, [edi + s_va - p_blob]
-    push eax
-    push esi
-    call [esp + 8]                  ; GetProcAddress(kernel32, "VirtualAlloc")
-    push 4                          ; PAGE_READWRITE
-    push 0x3000                     ; MEM_COMMIT | MEM_RESERVE
-    push dword [edi + 4]            ; the model memory's size
-    push 0
-    call eax
-    xchg eax, ebp
-    sub ebp, -128
-    pop dword [ebp + S_gpa]
-    mov [ebp + S_par], edi
+    mov [ebp + S_k32], esi
     lea eax, [edi + s_lla - p_blob]
     push eax
     push esi
@@ -124,6 +125,19 @@ start:
     push esi
     call [ebp + S_gpa]
     mov [ebp + S_vp], eax
+    lea eax, [edi + s_va - p_blob]
+    push eax
+    push esi
+    call [ebp + S_gpa]
+    push 4                          ; PAGE_READWRITE
+    push 0x3000                     ; MEM_COMMIT | MEM_RESERVE
+    push dword [edi + 4]            ; the model memory's size
+    push 0
+    call eax                        ; VirtualAlloc
+    mov [ebp + S_mem], eax
+    lea ecx, [edi + s_va - p_blob]
+    test eax, eax
+    jz fail                         ; no memory
     lea esi, [edi + p_meta - p_blob]
     mov [ebp + S_hdr], esi
     lea eax, [ebp + S_old]
@@ -132,9 +146,11 @@ start:
     push dword [esi + 8]
     push dword [esi + 4]
     call [ebp + S_vp]
+    test eax, eax
+    jz vpfail
 
     ; ---- pk_init
-    lea edi, [ebp + 2048 - 128]     ; arena = mem + PK_MODEL_RESERVE
+    mov edi, [ebp + S_mem]          ; arena
     mov [ebp + S_ht], edi
     mov ecx, [esi + 12]             ; tbits
     mov al, 32
@@ -585,8 +601,12 @@ start:
     test eax, eax
     jz .impd
     xchg eax, edi                   ; slot
+    mov [ebp + S_dll], esi
     push esi
     call [ebp + S_lla]
+    mov ecx, esi
+    test eax, eax
+    jz fail                         ; no such DLL
     xchg eax, ebx                   ; dll
 .skz:
     lodsb
@@ -608,11 +628,20 @@ start:
     cmp byte [esi - 1], 0
     jne .sk2
 .gp:
+    push eax                        ; the name (or ordinal), for a failure
     push eax
     push ebx
     call [ebp + S_gpa]
+    pop ecx
+    test eax, eax
+    jz .gpf
     stosd
     jmp .nm
+.gpf:
+    cmp ecx, 0x10000
+    jae fail                        ; no such function
+    mov ecx, [ebp + S_dll]          ; by ordinal: name its DLL
+    jmp fail
 .nmd:
     inc esi
     jmp .imp
@@ -630,6 +659,8 @@ start:
     push dword [ebx + 4]
     push dword [ebx]
     call [ebp + S_vp]
+    test eax, eax
+    jz vpfail
     add ebx, 12
     dec edi
     jmp .pr
@@ -637,11 +668,40 @@ start:
     mov esi, [esi]                  ; original entry point (VirtualFree keeps esi)
     push 0x8000                     ; MEM_RELEASE
     push 0
-    lea eax, [ebp - 128]
-    push eax
-    call [ebp + S_vf]               ; the model memory, state block included, is gone
+    push dword [ebp + S_mem]
+    call [ebp + S_vf]               ; the model memory is gone
     xchg eax, esi
     ret
+
+; VirtualProtect failed: name it
+vpfail:
+    mov ecx, [ebp + S_par]
+    mov ecx, [ecx + 8]
+    add ecx, 28 + 13                ; stage 1's "VirtualProtect"
+; A message box with the name at ecx as its text (caption NULL: "Error"), then
+; ExitProcess(1).
+fail:
+    push ecx
+    mov ebx, [ebp + S_par]
+    lea eax, [ebx + s_u32 - p_blob]
+    push eax
+    call [ebp + S_lla]              ; LoadLibraryA("user32")
+    lea ecx, [ebx + s_mb - p_blob]
+    push ecx
+    push eax
+    call [ebp + S_gpa]              ; MessageBoxA
+    pop ecx
+    push 0x10                       ; MB_ICONERROR
+    push 0
+    push ecx
+    push 0
+    call eax
+    lea ecx, [ebx + s_ep - p_blob]
+    push ecx
+    push dword [ebp + S_k32]
+    call [ebp + S_gpa]              ; ExitProcess
+    push 1
+    call eax
 
 ; pk_squash(eax) for eax in -2047..2047 (every caller's range: model.h's
 ; clamps are never reached); clobbers edx
@@ -989,6 +1049,9 @@ f2tab:  db 0, 8, 9, 3               ; pk_x86_parse: "\0\10\11\3"
 s_lla:  db "LoadLibraryA", 0
 s_va:   db "VirtualAlloc", 0
 s_vf:   db "VirtualFree", 0
+s_u32:  db "user32", 0              ; LoadLibraryA adds the .dll
+s_mb:   db "MessageBoxA", 0
+s_ep:   db "ExitProcess", 0
     align 4, db 0
 magic:  dd 0x54534B50               ; 'PKST': pack finds the block by this
 p_blob: dd 0                        ; metadata + compressed stream
