@@ -194,13 +194,27 @@ class BadInputs(unittest.TestCase):
     def test_exports_tls_ordinal_relocs(self):
         oh = self.lfa + 24
         dd = oh + 96
-        self.refused("exports.exe", patched(self.exe, [(dd, "<I", 0x1000), (dd + 4, "<I", 40)]), r"exports")
+        self.refused("exports.exe", patched(self.exe, [(dd, "<I", 0x1000), (dd + 4, "<I", 40)]), r"export")
         self.refused("tls.exe", patched(self.exe, [(dd + 9 * 8, "<I", 0x1000), (dd + 9 * 8 + 4, "<I", 24)]), r"TLS")
         dllch = struct.unpack_from("<H", self.exe, oh + 70)[0]
         self.refused("aslr.exe", patched(self.exe, [(oh + 70, "<H", dllch | 0x40), (dd + 5 * 8, "<I", 0x1000),
                                                     (dd + 5 * 8 + 4, "<I", 8)]), r"relocations needed")
         self.refused("lowbase.exe", patched(self.exe, [(oh + 28, "<I", 0x10000)]), r"relocations needed")
         self.refused("huge.exe", patched(self.exe, [(oh + 56, "<I", 0x10000000)]), r"too large")
+
+    def test_exports_that_are_not_dwords(self):
+        import pefile
+        with open(fixture("fixture_exports"), "rb") as f:
+            exe = f.read()
+        pe = pefile.PE(data=exe)
+        d = pe.DIRECTORY_ENTRY_EXPORT.struct
+        funcs = pe.get_offset_from_rva(d.AddressOfFunctions)
+        code = pe.OPTIONAL_HEADER.AddressOfEntryPoint
+        self.refused("export_code.exe", patched(exe, [(funcs, "<I", code)]), r"exports code")
+        into_dir = pe.OPTIONAL_HEADER.DATA_DIRECTORY[0].VirtualAddress + 4
+        self.refused("export_fwd.exe", patched(exe, [(funcs, "<I", into_dir)]), r"forwards export")
+        self.refused("export_ordinal.exe", patched(exe, [(pe.get_offset_from_rva(
+            pe.OPTIONAL_HEADER.DATA_DIRECTORY[0].VirtualAddress) + 24, "<I", 1)]), r"by ordinal only")
 
     def test_ordinal_unresolvable(self):
         import pefile
@@ -652,6 +666,26 @@ class PackedOutput(unittest.TestCase):
                 self.assertGreater(per_sym, total * 0.8)
 
 
+    def test_dword_exports(self):
+        # issue 15 item 6: NvOptimusEnablement and AmdPowerXpressRequestHighPerformance, DWORD
+        # 1, exported by the packed exe from values stored uncompressed in the file
+        import pefile
+        out = os.path.join(self.tmp, "exports.packed.exe")
+        r = run_pack(fixture("fixture_exports"), "-o", out, "--fast")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        pe = pefile.PE(out)
+        pe.full_load()
+        self.assertEqual(pe.get_warnings(), [])
+        found = {e.name: (e.address, e.forwarder) for e in pe.DIRECTORY_ENTRY_EXPORT.symbols}
+        self.assertEqual(set(found), {b"NvOptimusEnablement", b"AmdPowerXpressRequestHighPerformance"})
+        for name, (rva, forwarder) in found.items():
+            self.assertIsNone(forwarder, name)
+            self.assertEqual(pe.get_dword_at_rva(rva), 1, name)
+            section = pe.get_section_by_rva(rva)
+            self.assertGreater(section.SizeOfRawData, 0, "the value is in the file, not unpacked")
+        src = pefile.PE(fixture("fixture_exports"))
+        self.assertEqual({e.name for e in src.DIRECTORY_ENTRY_EXPORT.symbols}, set(found))
+
     def test_json_sidecar(self):
         for name in FIXTURE_NAMES:
             with self.subTest(name=name):
@@ -663,8 +697,8 @@ class PackedOutput(unittest.TestCase):
                 self.assertEqual(j["unpacked_bytes"], os.path.getsize(fixture(name)))
                 p = j["parts"]
                 # the file is its parts: only alignment gaps of a few bytes between them
-                raw = p["headers"] + p["stub_stage1"] + p["import_table"] + p["stub_stage2"] + \
-                    j["stream_bytes"] + p["padding"]
+                raw = p["headers"] + p["stub_stage1"] + p["import_table"] + p["exports"] + \
+                    p["stub_stage2"] + j["stream_bytes"] + p["padding"]
                 self.assertGreaterEqual(j["packed_bytes"] - raw, 0)
                 self.assertLess(j["packed_bytes"] - raw, 16)
                 coded = p["segment_table"] + p["code"] + p["data"] + p["import_names"]
@@ -717,6 +751,8 @@ class WineHardening(WineRuns, unittest.TestCase):
         with open(p, "wb") as f:
             f.write(patched(exe, [(dd + 8 + 4, "<I", 0)]))
         cls.cases["imports_size0"] = p
+        # DWORD exports (issue 15 item 6): GetProcAddress on itself reads them back
+        cls.cases["exports"] = fixture("fixture_exports")
         cls.packed = {}
         for name, src in list(cls.cases.items()) + [("memory", fixture("fixture_mem"))]:
             out = os.path.join(cls.tmp, name + ".packed.exe")
@@ -772,6 +808,8 @@ class WineHardening(WineRuns, unittest.TestCase):
                 self.assertEqual(r.returncode, 0, r.stderr)
                 rc0, out0 = self.wine(src)
                 self.assertIn(b"checksum", out0)
+                if name == "exports":
+                    self.assertIn(b"; exports 1 1", out0)
                 if name == "resources":
                     self.assertIn(b"string 22 'packed strings survive'; rcdata 29 bytes 'resource payload",
                                   out0)

@@ -93,6 +93,9 @@ pack_fixture(fixture_big DEFINES -DBIG=1)
 pack_fixture(fixture_res DEFINES -DRES=1 RC fixture.rc)
 # prints the process's working set and commit at the original entry point
 pack_fixture(fixture_mem DEFINES -DMEMCHECK=1)
+# exports NvOptimusEnablement and AmdPowerXpressRequestHighPerformance (DWORD 1) and reads
+# them back with GetProcAddress on itself
+pack_fixture(fixture_exports DEFINES -DEXPORTS=1)
 add_custom_target(pack_fixtures ALL DEPENDS ${PACK_FIXTURE_OUTPUTS})
 
 # intro_pack(IN OUT MAP [DEPENDS target...]): OUT is the packed IN; report in

@@ -390,6 +390,8 @@ struct Layout {
     Bytes pack;                                     // .pack raw data, padded to the file alignment
     uint32_t pack_used = 0;                         // ... of which used
     uint32_t imp_off = 0, iat_off = 0, imp_end = 0; // kernel32 import table in .pack
+    uint32_t exp_off = 0, exp_size = 0;             // export directory in .pack (or none)
+    uint32_t exp_values = 0;                        // ... and the values in front of it
     Bytes s2;                                       // stage 2 + metadata, raw
     Bytes s2c;                                      // ... compressed with the stage-1 model
     size_t meta_size = 0;
@@ -398,6 +400,47 @@ struct Layout {
 };
 
 uint32_t pack_rva(uint32_t off) { return 0x1000 + off; }
+
+// The input's DWORD exports (pe.exports, sorted by name) as an export directory in .pack,
+// with copies of their values in front of it. Uncompressed on purpose: the values are right
+// in the file and in the mapped image from the first instruction on, whenever a driver or a
+// tool reads them (issue 15 item 6; README, "Exports"). The values lie outside the range the
+// data directory gives: an export whose RVA falls inside it is a forwarder to the loaders.
+//   values[n] | directory (40) | functions[n] | names[n] | ordinals[n] (u16) | names, module
+void append_exports(Layout& l, const PeImage& pe)
+{
+    if (pe.exports.empty()) return;
+    Bytes& pack = l.pack;
+    while (pack.size() % 4) pack.push_back(0);
+    uint32_t n = (uint32_t)pe.exports.size();
+    uint32_t values = (uint32_t)pack.size();
+    uint32_t e = values + 4 * n;
+    uint32_t funcs = e + 40, names = funcs + 4 * n, ords = names + 4 * n;
+    pack.resize(ords + 2 * n, 0);
+    auto add_string = [&](const std::string& t) {
+        uint32_t at = (uint32_t)pack.size();
+        pack.insert(pack.end(), t.begin(), t.end());
+        pack.push_back(0);
+        return at;
+    };
+    std::string module = pe.export_name.empty() ? "intro.exe" : pe.export_name;
+    wr32(pack, e + 12, pack_rva(add_string(module)));
+    wr32(pack, e + 16, 1); // ordinal base
+    wr32(pack, e + 20, n);
+    wr32(pack, e + 24, n);
+    wr32(pack, e + 28, pack_rva(funcs));
+    wr32(pack, e + 32, pack_rva(names));
+    wr32(pack, e + 36, pack_rva(ords));
+    for (uint32_t i = 0; i < n; i++) {
+        wr32(pack, values + 4 * i, pe.exports[i].value);
+        wr32(pack, funcs + 4 * i, pack_rva(values + 4 * i));
+        wr16(pack, ords + 2 * i, i);
+        wr32(pack, names + 4 * i, pack_rva(add_string(pe.exports[i].name)));
+    }
+    l.exp_off = e;
+    l.exp_size = (uint32_t)pack.size() - e;
+    l.exp_values = values;
+}
 
 // Stage 2 + metadata coded with the stage-1 model (pk_s1_*); verified with
 // the same decoder stage 1 runs.
@@ -513,6 +556,7 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     wr32(pack, l.iat_off + 4, pack_rva(hn2));
     memcpy(&pack[hn1 + 2], fn1, strlen(fn1));
     memcpy(&pack[hn2 + 2], fn2, strlen(fn2));
+    append_exports(l, pe);
 
     Bytes meta = stage2_metadata(pe, s, c, l.first_rva);
     l.meta_size = meta.size();
@@ -634,6 +678,10 @@ Bytes write_headers(const PeImage& pe, const Layout& l, const Stubs& stubs)
     wr32(out, oh + 84, pe.heap_com);
     wr32(out, oh + 92, 16);
     uint32_t dd = oh + 96;
+    if (l.exp_size) {
+        wr32(out, dd, pack_rva(l.exp_off));
+        wr32(out, dd + 4, l.exp_size);
+    }
     wr32(out, dd + 8 * 1, pack_rva(l.imp_off));
     wr32(out, dd + 8 * 1 + 4, 40);
     if (pe.dir_rva[2] && pe.dir_size[2]) {
@@ -758,6 +806,9 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
         "stub stage 2 (order-0/1 compressed)", l.s2c.size(), l.s2.size(), stubs.stage2.flat.size(),
         l.meta_size);
     put("%-34s %10u\n", "kernel32 import table (raw)", l.imp_end - l.imp_off);
+    if (l.exp_size)
+        put("%-34s %10u   (%zu DWORD exports)\n", "export directory (raw)",
+            l.exp_size + l.exp_off - l.exp_values, pe.exports.size());
     put("%-34s %10.1f   (%zu bytes unpacked)\n", "segment/protection table (compr.)", f.table,
         s.table.size());
     put("%-34s %10.1f   (%zu bytes unpacked)\n", "code (compressed)", f.code, s.code.size());
@@ -817,6 +868,7 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
        << ",\n    \"stub_stage1\": " << stubs.stage1.flat.size()
        << ",\n    \"stub_stage2\": " << l.s2c.size()
        << ",\n    \"import_table\": " << (l.imp_end - l.imp_off)
+       << ",\n    \"exports\": " << (l.exp_size ? l.exp_size + l.exp_off - l.exp_values : 0)
        << ",\n    \"segment_table\": " << fixed1(f.table) << ",\n    \"code\": " << fixed1(f.code)
        << ",\n    \"data\": " << fixed1(f.data) << ",\n    \"import_names\": " << fixed1(f.names)
        << ",\n    \"padding\": " << pad

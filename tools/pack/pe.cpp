@@ -138,7 +138,6 @@ void check_directories(PeImage& pe)
     if (pe.size_image == 0 || pe.size_image > (192u << 20))
         refuse("image too large: SizeOfImage 0x%x (at most 192 MB)", pe.size_image);
     if (pe.base % 0x10000) refuse("ImageBase 0x%x is not a multiple of 64 KB", pe.base);
-    if (pe.dir_size[0] && pe.dir_rva[0]) refuse("input has exports; exports cannot be packed");
     // the loaders find these by their RVA alone (a Size of 0 does not switch them off)
     if (pe.dir_rva[9]) refuse("input has a TLS directory (TLS callbacks are not supported)");
     if (pe.dir_rva[14]) refuse("input is a .NET (CLR) image");
@@ -264,6 +263,76 @@ std::vector<std::pair<uint32_t, uint32_t>> read_imports(PeImage& pe)
     return zero;
 }
 
+const Section* section_at(const PeImage& pe, uint32_t rva)
+{
+    for (auto& s : pe.secs)
+        if (rva >= s.rva && rva - s.rva < s.vsize) return &s;
+    return nullptr;
+}
+
+// Exports are accepted when every one is a named DWORD in a data section: what hybrid-GPU
+// drivers look for. Returns the ranges of the export structures to zero in the image (the
+// packed exe carries its own export directory).
+std::vector<std::pair<uint32_t, uint32_t>> read_exports(PeImage& pe)
+{
+    std::vector<std::pair<uint32_t, uint32_t>> zero;
+    uint32_t d = pe.dir_rva[0];
+    if (!d) return zero;
+    const Bytes& im = pe.img;
+    if ((uint64_t)d + 40 > im.size()) refuse("malformed export directory (RVA 0x%x)", d);
+    uint32_t name = rd32(im, d + 12), nfunc = rd32(im, d + 20), nnames = rd32(im, d + 24);
+    uint32_t funcs = rd32(im, d + 28), names = rd32(im, d + 32), ords = rd32(im, d + 36);
+    if (nfunc > 256 || nnames > nfunc)
+        refuse("malformed export directory (%u functions, %u names)", nfunc, nnames);
+    if (nnames != nfunc)
+        refuse("input exports by ordinal only (%u of %u exports have no name): only named "
+               "DWORD exports can be packed",
+               nfunc - nnames, nfunc);
+    auto str = [&](uint32_t rva) {
+        std::string r;
+        for (uint64_t i = rva; i < im.size() && im[i]; i++) {
+            if (r.size() >= 256 || im[i] < 0x20 || im[i] >= 0x7F)
+                refuse("malformed export directory (a name at RVA 0x%x)", rva);
+            r += (char)im[i];
+        }
+        if (r.empty()) refuse("malformed export directory (an empty name at RVA 0x%x)", rva);
+        return r;
+    };
+    pe.export_name = name ? str(name) : "";
+    zero.push_back({d, 40});
+    if (name) zero.push_back({name, (uint32_t)pe.export_name.size() + 1});
+    zero.push_back({funcs, 4 * nfunc});
+    zero.push_back({names, 4 * nnames});
+    zero.push_back({ords, 2 * nnames});
+    for (uint32_t i = 0; i < nnames; i++) {
+        uint32_t nrva = rd32(im, (uint64_t)names + 4 * (uint64_t)i);
+        uint32_t ord = rd16(im, (uint64_t)ords + 2 * (uint64_t)i);
+        if (ord >= nfunc) refuse("malformed export directory (ordinal index %u)", ord);
+        uint32_t rva = rd32(im, (uint64_t)funcs + 4 * (uint64_t)ord);
+        Export e{str(nrva), rva, 0};
+        zero.push_back({nrva, (uint32_t)e.name.size() + 1});
+        // a forwarder's RVA points into the export directory itself
+        if (rva >= d && rva - d < pe.dir_size[0])
+            refuse("input forwards export %s: only DWORD exports can be packed", e.name.c_str());
+        const Section* sec = section_at(pe, rva);
+        if (!sec || (uint64_t)rva + 4 > (uint64_t)sec->rva + sec->vsize)
+            refuse("malformed export directory (%s at RVA 0x%x is outside the sections)",
+                   e.name.c_str(), rva);
+        if (is_code_section(sec->ch))
+            refuse("input exports code (%s in section %s): only DWORD exports such as "
+                   "NvOptimusEnablement can be packed",
+                   e.name.c_str(), sec->name.c_str());
+        e.value = rd32(im, rva);
+        pe.exports.push_back(e);
+    }
+    std::sort(pe.exports.begin(), pe.exports.end(),
+              [](const Export& a, const Export& b) { return a.name < b.name; });
+    for (size_t i = 1; i < pe.exports.size(); i++)
+        if (pe.exports[i].name == pe.exports[i - 1].name)
+            refuse("malformed export directory (%s exported twice)", pe.exports[i].name.c_str());
+    return zero;
+}
+
 } // namespace
 
 void shift_resources(Bytes& img, uint32_t dir_rva, uint32_t delta)
@@ -317,6 +386,12 @@ PeImage parse_pe(const Bytes& f)
     read_sections(f, pe, nsec, section_table);
     map_image(f, pe);
     auto zero = read_imports(pe);
+    auto zero_exports = read_exports(pe);
+    zero.insert(zero.end(), zero_exports.begin(), zero_exports.end());
+    if (!pe.exports.empty())
+        pe.notes.push_back(std::to_string(pe.exports.size()) +
+                           " DWORD export(s): the packed exe exports copies of their values, "
+                           "uncompressed in .pack");
     // the image is never relocated: its relocation table is dead weight too
     if (pe.dir_rva[5] && pe.dir_size[5]) zero.push_back({pe.dir_rva[5], pe.dir_size[5]});
     // The stub rebuilds every IAT from the name list: the original import

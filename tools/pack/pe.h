@@ -41,6 +41,14 @@ struct Import {
     std::vector<std::string> names; // "\x01" + lo + hi for ordinals
 };
 
+// A DWORD the input exports by name (NvOptimusEnablement and the like, issue 15 item 6):
+// the packed exe exports a copy of its value from uncompressed .pack data.
+struct Export {
+    std::string name;
+    uint32_t rva;
+    uint32_t value;
+};
+
 struct PeImage {
     uint32_t base = 0, entry = 0, size_image = 0, sec_align = 0, file_align = 0, size_headers = 0;
     uint32_t file_ch = 0, subsystem = 0, dll_ch = 0;
@@ -50,6 +58,8 @@ struct PeImage {
     std::vector<Section> secs;
     Bytes img; // the mapped image (import structures zeroed)
     std::vector<Import> imports;
+    std::vector<Export> exports; // sorted by name (the loader's binary search needs it)
+    std::string export_name;     // the export directory's own name for the module
     std::vector<std::string> notes;
 };
 
