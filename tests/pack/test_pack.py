@@ -363,13 +363,26 @@ class Hardening(unittest.TestCase):
             self.assertEqual(f.read(), b"previous good exe")
         self.assertEqual(sorted(os.listdir(self.tmp)), before, "no partial file left behind")
 
+    def device(self, name, minor):
+        """A private node of the memory device `minor` (3 null, 7 full): other tests on the
+        machine may replace the shared /dev nodes (issue 16 item 3 was that bug)."""
+        path = self.path(name)
+        if not os.path.exists(path):
+            try:
+                os.mknod(path, 0o666 | stat.S_IFCHR, os.makedev(1, minor))
+            except PermissionError:
+                path = "/dev/" + name  # not root: the shared node, which must be the device
+        self.assertTrue(stat_is_char(path), f"{path} is not a character device")
+        return path
+
     def test_writes_through_a_device(self):
-        r = run_pack(self.src, "-o", "/dev/null", "--fast")
+        null, full = self.device("null", 3), self.device("full", 7)
+        r = run_pack(self.src, "-o", null, "--fast")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertTrue(stat_is_char("/dev/null"))
-        r = run_pack(self.src, "-o", "/dev/full", "--fast")
-        self.assert_one_line_error(r, r"cannot write /dev/full")
-        self.assertTrue(stat_is_char("/dev/full"), "/dev/full is still the device")
+        self.assertTrue(stat_is_char(null))
+        r = run_pack(self.src, "-o", full, "--fast")
+        self.assert_one_line_error(r, r"cannot write .*full: No space left on device")
+        self.assertTrue(stat_is_char(full), "full is still the device")
 
     def test_writes_through_a_fifo(self):
         import threading
