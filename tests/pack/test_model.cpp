@@ -105,7 +105,8 @@ void roundtrip(const Bytes& in, bool code, bool x86)
         parts.push_back({(uint32_t)s.size() / 3, pk::default_cfg(code)});
         parts.push_back({(uint32_t)s.size() - (uint32_t)s.size() / 3, pk::default_cfg(!code)});
         parts[1].cfg.mix[1] = 0xFF;
-        parts[1].cfg.xmask = 0x5;
+        parts[1].cfg.sel[0] ^= 0x05; // structural values the other kind of part does not use
+        parts[1].cfg.sel[2] ^= 0x18;
     } else
         parts.push_back({(uint32_t)s.size(), pk::default_cfg(code)});
     std::vector<float> cost;

@@ -112,8 +112,10 @@ class ModelOnly(unittest.TestCase):
                     self.assertLess(c, 50)
                 if name == "text":
                     self.assertLess(c, len(self.corpus[name]) // 6)
-                if name == "random":  # the default model expands noise a little; the search fixes that
-                    self.assertLess(c, len(self.corpus[name]) * 1.03 + 32)
+                if name == "random":
+                    # the default model expands noise a little (3.2% since each context also
+                    # tells the mixers how new it is: more weights to learn on nothing)
+                    self.assertLess(c, len(self.corpus[name]) * 1.035 + 32)
 
     def test_x86_filter_roundtrip(self):
         for name in ("x86", "pe", "random", "one", "empty"):

@@ -23,14 +23,15 @@ inline std::vector<uint8_t> cfg_bytes(const PkCfg& c)
 {
     std::vector<uint8_t> v;
     v.push_back(c.n);
-    for (int i = 0; i < c.n; i++) v.push_back(c.mask[i]);
+    for (int i = 0; i < c.n; i++) {
+        v.push_back(c.mask[i]);
+        v.push_back(c.sel[i]);
+    }
     v.push_back(c.limit);
     v.push_back(c.lr);
     v.push_back(c.mix[0]);
     v.push_back(c.mix[1]);
     v.push_back(c.mml);
-    v.push_back((uint8_t)c.xmask);
-    v.push_back((uint8_t)(c.xmask >> 8));
     return v;
 }
 
@@ -39,11 +40,12 @@ inline uint32_t mem_size(uint32_t tbits, uint32_t total)
     return PK_MODEL_RESERVE + PK_MEM_FIXED + PK_MEM_HT(tbits) + total + 64;
 }
 
-// hash table size: no collision check, so keep the load low (2^24 slots = 64 MB at most)
+// hash table size: no collision check, so keep the load low (2^24 slots = 64 MB at most;
+// the intro's 41 KB get 2^24: 48 bytes smaller than with 2^23, and stage 2 frees it all)
 inline uint32_t choose_tbits(uint32_t total)
 {
     uint32_t b = 16;
-    while (b < 24 && (1u << b) < total * 8u * 16u) b++;
+    while (b < 24 && (1u << b) < total * 8u * 32u) b++;
     return b;
 }
 
@@ -52,23 +54,32 @@ struct Mem {
     explicit Mem(size_t n) : p(new uint8_t[n]()) {}
 };
 
-// defaults: what the search found for the intro's code and data (they carry
-// over to other x86 code well); --fast uses them as they are
+// defaults: what a greedy search over { byte mask, structural values } pairs found for
+// the intro's code and data (they carry over to intro-test.exe and the fixtures); the
+// packer uses them as they are unless asked to search
 inline PkCfg default_cfg(bool code)
 {
     PkCfg c;
     memset(&c, 0, sizeof c);
-    static const uint8_t CODE_MASKS[] = {0x00, 0x01, 0x02, 0x04, 0x03, 0x08, 0xA0};
-    static const uint8_t DATA_MASKS[] = {0x00, 0x01, 0x03, 0x02, 0x0C, 0x05, 0x07, 0xAA, 0x88};
-    const uint8_t* m = code ? CODE_MASKS : DATA_MASKS;
-    c.n = code ? sizeof CODE_MASKS : sizeof DATA_MASKS;
-    for (int i = 0; i < c.n; i++) c.mask[i] = m[i];
+    // { mask, sel }: sel bits are pk_byte_ctx's structural values (0 x86 state, 1 previous
+    // opcode, 2 ModRM, 3 column, 4 word, 5 opcode before, 6 field and bytes left, 7 opcode)
+    static const uint8_t CODE_MODELS[][2] = {{0x00, 0x01}, {0x04, 0x01}, {0xA0, 0x01},
+                                             {0x00, 0x40}, {0x01, 0x50}, {0x02, 0x03},
+                                             {0x00, 0x44}, {0x01, 0xC0}, {0x0C, 0x21}};
+    static const uint8_t DATA_MODELS[][2] = {{0x00, 0x00}, {0x01, 0x00}, {0x03, 0x00}, {0x02, 0x00},
+                                             {0x05, 0x00}, {0x07, 0x00}, {0xAA, 0x00}, {0x88, 0x00},
+                                             {0x00, 0x10}, {0x01, 0x08}};
+    const uint8_t(*m)[2] = code ? CODE_MODELS : DATA_MODELS;
+    c.n = code ? sizeof CODE_MODELS / 2 : sizeof DATA_MODELS / 2;
+    for (int i = 0; i < c.n; i++) {
+        c.mask[i] = m[i][0];
+        c.sel[i] = m[i][1];
+    }
     c.limit = code ? 14 : 10;
     c.lr = 31;
     c.mix[0] = code ? 5 : 2;
     c.mix[1] = code ? 2 : 1;
     c.mml = 5;
-    c.xmask = code ? 0x0069 : 0;
     return c;
 }
 
@@ -274,35 +285,40 @@ inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg bes
             // drop
             for (int i = 0; i < best.n && !spent(); i++) {
                 PkCfg c = best;
-                for (int j = i; j + 1 < c.n; j++) c.mask[j] = c.mask[j + 1];
-                auto drop = [i](uint16_t m) {
-                    return (uint16_t)((m & ((1u << i) - 1)) | ((m >> (i + 1)) << i));
-                };
-                c.xmask = drop(c.xmask);
+                for (int j = i; j + 1 < c.n; j++) {
+                    c.mask[j] = c.mask[j + 1];
+                    c.sel[j] = c.sel[j + 1];
+                }
                 c.n--;
                 if (tryc(c)) {
                     improved = true;
                     i--;
                 }
             }
-            // models that see the x86 parser state
-            for (int i = 0; i < best.n && !spent(); i++) {
-                PkCfg c = best;
-                c.xmask ^= (uint16_t)(1 << i);
-                improved |= tryc(c);
-            }
-            // add / replace
-            for (uint8_t mk : cand) {
-                if (spent()) break;
-                bool have = false;
-                for (int i = 0; i < best.n; i++) have |= best.mask[i] == mk;
-                if (have) continue;
-                if (best.n < PK_MAXM) {
+            // structural values in or out of each model's context
+            for (int i = 0; i < best.n && !spent(); i++)
+                for (int k = 0; k < 8 && !spent(); k++) {
                     PkCfg c = best;
-                    c.mask[c.n++] = mk;
+                    c.sel[i] ^= (uint8_t)(1 << k);
                     improved |= tryc(c);
                 }
+            // add: byte masks alone, then structural values with no byte or the last one
+            auto add = [&](uint8_t mk, uint8_t sl) {
+                for (int i = 0; i < best.n; i++)
+                    if (best.mask[i] == mk && best.sel[i] == sl) return;
+                if (best.n >= PK_MAXM) return;
+                PkCfg c = best;
+                c.mask[c.n] = mk;
+                c.sel[c.n] = sl;
+                c.n++;
+                improved |= tryc(c);
+            };
+            for (uint8_t mk : cand) {
+                if (spent()) break;
+                add(mk, 0);
             }
+            for (int sl = 1; sl < 256 && !spent(); sl++) add(0x00, (uint8_t)sl);
+            for (int sl = 1; sl < 256 && !spent(); sl++) add(0x01, (uint8_t)sl);
         }
     }
     if (verbose)

@@ -11,18 +11,23 @@
  * Pieces:
  *   - x86 filter: E8/E9/0F8x rel32 -> absolute RVA (interval rotation, so it
  *     is a bijection decided only by opcode bytes).
- *   - x86 parser: an instruction-length decoder whose state (field kind,
- *     bytes left, opcode) is a context for the models that ask for it.
+ *   - x86 parser: an instruction-length decoder that tracks the instruction's
+ *     structure (field kind, bytes left, opcode, ModRM, the two previous
+ *     opcodes); with the column and a word hash these are the "structural
+ *     values" a context may contain.
  *   - context-mixing bit model: up to PK_MAXM hashed context models, each a
- *     Crinkler-style byte mask over the previous 8 bytes, plus a match model,
- *     mixed by up to two logistic mixers (weight sets picked by a small
- *     context), averaged in the logistic domain.  (An order-1 APM was tried:
- *     it gained 0.25% on the intro and cost more stub bytes than that.)
+ *     Crinkler-style byte mask over the previous 8 bytes plus a mask over the
+ *     8 structural values, plus a match model, mixed by up to two logistic
+ *     mixers (weight sets picked by a small context), averaged in the logistic
+ *     domain.  Each context model gives the mixers two inputs: its
+ *     prediction and how new its context is (256 >> count).  (An order-1 APM
+ *     was tried: it gained 0.25% on the intro and cost more stub bytes than
+ *     that; an order-0 one gains 0.4% with the present model.)
  *   - carry-less 32-bit binary arithmetic coder (decoder always; encoder
  *     unless PK_DECODER_ONLY).
  *   - the stage-1 model that unpacks the stage-2 stub (stage1.asm).
  *
- * The config of a part is 8 + n bytes (see pk_cfg_parse).
+ * The config of a part is 6 + 2n bytes (see pk_cfg_parse).
  */
 #ifndef PK_MODEL_H
 #define PK_MODEL_H
@@ -37,35 +42,37 @@ extern "C" {
 #define PK_API static __attribute__((unused))
 #endif
 
-#define PK_MAXM    16            /* context models per part */
-#define PK_NIN     (PK_MAXM + 2) /* + match + bias */
+#define PK_MAXM    16                /* context models per part */
+#define PK_NIN     (2 * PK_MAXM + 2) /* prediction and newness per model, match, bias */
 #define PK_MIXSETS 256
 #define PK_MTBITS  18 /* match-model hash table: 2^18 positions */
 
 typedef struct {
     uint8_t n;             /* number of context models */
     uint8_t mask[PK_MAXM]; /* bit k: byte at distance k+1 is in the context */
+    uint8_t sel[PK_MAXM];  /* bit k: structural value k is in the context (pk_byte_ctx) */
     uint8_t limit;         /* counter adaptation limit (n saturates here), 1..255 */
     uint8_t lr;            /* mixer learning rate, 1..48 */
     uint8_t mix[2];        /* mixer context selectors; mix[1]==0xFF: one mixer */
     uint8_t mml;           /* match min length (0: no match model) */
-    uint16_t xmask;        /* bit i: model i also sees the x86 parser state */
 } PkCfg;
 
-/* Serialized: n, mask[n], limit, lr, mix0, mix1, mml, xmask (2). Returns bytes used. */
+/* Serialized: n, { mask, sel }[n], limit, lr, mix0, mix1, mml. Returns bytes used. */
 PK_API int pk_cfg_parse(PkCfg* c, const uint8_t* p)
 {
     int i, n = p[0];
     c->n = (uint8_t)n;
-    for (i = 0; i < n; i++) c->mask[i] = p[1 + i];
-    p += 1 + n;
+    for (i = 0; i < n; i++) {
+        c->mask[i] = p[1 + 2 * i];
+        c->sel[i] = p[2 + 2 * i];
+    }
+    p += 1 + 2 * n;
     c->limit = p[0];
     c->lr = p[1];
     c->mix[0] = p[2];
     c->mix[1] = p[3];
     c->mml = p[4];
-    c->xmask = (uint16_t)(p[5] | p[6] << 8);
-    return n + 8;
+    return 2 * n + 6;
 }
 
 /* ---------------------------------------------------------------- x86 filter */
@@ -126,6 +133,10 @@ typedef struct {
     uint32_t xs;                        /* x86 context: field kind, bytes left, opcode */
     uint32_t xop;                       /* x86 parser: opcode (0x1xx after 0F) */
     uint8_t xk, xrem, ximm, xo16, xmod; /* field kind, bytes left, pending imm, 66, mod */
+    uint32_t xprev, xprev2; /* x86 parser: the opcodes of the two previous instructions */
+    uint32_t xmodrm;        /* ... this instruction's ModRM | 0x100 (0 before it) */
+    uint32_t word;          /* hash of the run of [A-Za-z0-9_] bytes before (0 after others) */
+    uint32_t xv[8];         /* the structural values of the byte to come (pk_byte_ctx) */
     int32_t nin;
     int32_t dot[2], pm[2]; /* mixer outputs (stretch / prob) */
     uint32_t wset[2];
@@ -186,24 +197,42 @@ PK_API void pk_init(PkModel* m, uint8_t* mem, uint32_t tbits)
     m->mlen = 0;
     m->mptr = 0;
     m->xs = m->xk = m->xop = m->xrem = m->ximm = m->xo16 = m->xmod = 0;
+    m->xprev = m->xprev2 = m->xmodrm = m->word = 0;
 }
 
-static uint32_t pk_ctxhash(const uint8_t* b, uint32_t mask, uint32_t seed)
+/* The hash of a context: bit k < 8 of mask16 takes the byte at distance k + 1, bit k >= 8
+ * the structural value xv[k - 8]. */
+static uint32_t pk_ctxhash(const uint8_t* b, const uint32_t* xv, uint32_t mask16, uint32_t seed)
 {
     uint32_t h = seed, k;
-    for (k = 0; k < 8; k++)
-        if (mask >> k & 1) h = (h + b[-1 - (int)k] + 1 + (k << 8)) * 0x2F0B4C27u;
+    for (k = 0; k < 16; k++)
+        if (mask16 >> k & 1)
+            h = (h + (k < 8 ? b[-1 - (int)k] : xv[k - 8]) + 1 + (k << 8)) * 0x2F0B4C27u;
     return h ^ h >> 15;
 }
 
+/* The structural values a context may include (sel bit k: xv[k]):
+ *   0 x86 state: field kind, bytes left (<= 7), opcode (0x1xx after 0F)
+ *   1 the previous instruction's opcode      5 the one before it
+ *   2 this instruction's ModRM | 0x100, or 0  3 the column: position & 3
+ *   4 the word hash (text)                    6 field kind and bytes left alone
+ *   7 the opcode alone */
 static void pk_byte_ctx(PkModel* m)
 {
     uint32_t i;
     const uint8_t* b = m->buf + m->pos;
-    for (i = 0; i < m->cfg.n; i++)
-        m->h[i] = pk_ctxhash(b, m->cfg.mask[i],
-                             (m->salt + i) * 0x9E3779B1u + m->cfg.mask[i] +
-                                 ((m->cfg.xmask >> i & 1) ? m->xs * 0x7F4A7C15u + 2 : 0));
+    m->xv[0] = m->xs;
+    m->xv[1] = m->xprev;
+    m->xv[2] = m->xmodrm;
+    m->xv[3] = m->pos & 3;
+    m->xv[4] = m->word;
+    m->xv[5] = m->xprev2;
+    m->xv[6] = m->xs >> 9;
+    m->xv[7] = m->xs & 0x1FF;
+    for (i = 0; i < m->cfg.n; i++) {
+        uint32_t mask16 = m->cfg.mask[i] | (uint32_t)m->cfg.sel[i] << 8;
+        m->h[i] = pk_ctxhash(b, m->xv, mask16, (m->salt + i) * 0x9E3779B1u + mask16);
+    }
 }
 
 /* x86 instruction parser: tells the model which field the next byte is
@@ -236,6 +265,11 @@ static void pk_x86_parse(PkModel* m, uint32_t c)
     if (k <= 1 || k == 6) {
         if (k == 0) {
             f = PK_OP1[c >> 1] >> (~c & 1) * 4 & 15;
+            if (f != 7) { /* an instruction starts (not a prefix) */
+                m->xprev2 = m->xprev;
+                m->xprev = m->xop;
+                m->xmodrm = 0;
+            }
             if (f == 7) {
                 if (c == 0x66) m->xo16 = 1;
                 goto out;
@@ -265,6 +299,7 @@ static void pk_x86_parse(PkModel* m, uint32_t c)
     } else if (k <= 3) { /* ModRM or SIB: rm and SIB base share bits 0-2 */
         if (k == 2) {
             m->xmod = (uint8_t)(c >> 6);
+            m->xmodrm = 0x100 | c;
             if ((m->xop & 0x1FE) == 0xF6 && (c & 0x30) == 0)
                 m->ximm = m->xop == 0xF6 ? 1 : (m->xo16 ? 2 : 4);
             if (m->xmod != 3 && (c & 7) == 4) {
@@ -304,8 +339,9 @@ PK_API void pk_part(PkModel* m, const PkCfg* c, uint32_t part)
     int32_t i;
     m->cfg = *c;
     m->salt = part * 0x51ED27u + 0x1234567u;
-    m->nin = c->n + 2;
-    for (i = 0; i < 2 * PK_MIXSETS * PK_NIN; i++) m->w[i] = 22000;
+    m->nin = 2 * c->n + 2;
+    /* predictions, match and bias start at 22000 (~0.34), the newness inputs at 0 */
+    for (i = 0; i < 2 * PK_MIXSETS * PK_NIN; i++) m->w[i] = i % PK_NIN < c->n + 2 ? 22000 : 0;
     m->c0 = 1;
     m->bits = 0;
     m->mlen = 0;
@@ -327,12 +363,15 @@ static uint32_t pk_mixctx(PkModel* m, int sel)
 /* probability (12 bit, 1..4095) that the next bit is 1 */
 PK_API int pk_predict(PkModel* m)
 {
-    uint32_t i, n = m->cfg.n;
+    uint32_t i, n = m->cfg.n, c;
     int32_t *x = m->x, k, nm = m->cfg.mix[1] == 0xFF ? 1 : 2, p;
     for (i = 0; i < n; i++) {
         uint32_t j = ((m->h[i] + m->c0) * 0x9E3779B1u) >> (32 - m->tbits);
         m->idx[i] = j;
         x[i] = m->st[((m->ht[j] >> 20) ^ 2048)];
+        /* newness: 256 for a context never seen, halving with each sighting */
+        c = m->ht[j] & 1023;
+        x[n + 2 + i] = 256 >> (c > 8 ? 8 : c);
     }
     /* match model */
     x[n] = 0;
@@ -405,6 +444,9 @@ PK_API void pk_update(PkModel* m, int y)
         m->buf[m->pos++] = c;
         pos = m->pos;
         pk_x86_parse(m, c);
+        m->word = ((unsigned)((c | 32) - 'a') < 26u || (unsigned)(c - '0') < 10u || c == '_')
+                      ? (m->word + c + 1) * 0x6F4F2A35u
+                      : 0;
         m->c1 = c;
         m->c0 = 1;
         m->bits = 0;

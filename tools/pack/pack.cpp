@@ -109,10 +109,16 @@ LzmaFigures raw_lzma(const Bytes& data)
 {
     LzmaFigures r;
     Bytes out(data.size() + data.size() / 2 + 4096);
+    uint32_t dict = 4096;
+    while (dict < data.size() && dict < (64u << 20)) dict *= 2;
     for (int lc = 0; lc <= 4; lc++)
         for (int pb = 0; pb <= 2; pb++) {
             lzma_options_lzma opt;
             if (lzma_lzma_preset(&opt, 9 | LZMA_PRESET_EXTREME)) return r;
+            // the dictionary no larger than the input needs: 5 to 7 times faster, and the same
+            // bytes as preset 9e's 64 MB on every input we pack (measured on both intro exes,
+            // the fixtures and the stub)
+            opt.dict_size = dict;
             opt.lc = lc;
             opt.lp = 0;
             opt.pb = pb;
@@ -582,8 +588,8 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     // counters. The model memory is not in the image: stage 2 allocates it and frees it
     // before the intro starts.
     uint32_t s2_va = l.base + l.mem_rva + PK_MODEL_RESERVE;
-    uint32_t tab_va = l.base + l.mem_rva +
-                      align_up(PK_MODEL_RESERVE + (uint32_t)s2.size(), SECTION_ALIGN);
+    uint32_t tab_va =
+        l.base + l.mem_rva + align_up(PK_MODEL_RESERVE + (uint32_t)s2.size(), SECTION_ALIGN);
     l.model_bytes = pk::mem_size(c.tbits, total) - PK_MODEL_RESERVE;
     l.mem_size = align_up((tab_va - l.base - l.mem_rva) + PK_S1_ENTRIES * 2, SECTION_ALIGN);
     l.size_image = l.mem_rva + l.mem_size;
@@ -821,11 +827,11 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
     put("model: %u table bits, %zu parts\n", c.tbits, c.parts.size());
     for (size_t k = 0; k < c.parts.size(); k++) {
         const PkCfg& cf = c.parts[k].cfg;
-        put("  part %zu (%s, %u bytes): masks", k, (k == 0 && !s.code.empty()) ? "code" : "data",
-            c.parts[k].len);
-        for (int i = 0; i < cf.n; i++) put(" %02X", cf.mask[i]);
-        put("; x86 ctx %04X; limit %u lr %u mix %u/%u match %u\n", cf.xmask, cf.limit, cf.lr,
-            cf.mix[0], cf.mix[1] == 0xFF ? 255 : cf.mix[1], cf.mml);
+        put("  part %zu (%s, %u bytes): mask/structure", k,
+            (k == 0 && !s.code.empty()) ? "code" : "data", c.parts[k].len);
+        for (int i = 0; i < cf.n; i++) put(" %02X/%02X", cf.mask[i], cf.sel[i]);
+        put("; limit %u lr %u mix %u/%u match %u\n", cf.limit, cf.lr, cf.mix[0],
+            cf.mix[1] == 0xFF ? 255 : cf.mix[1], cf.mml);
     }
     for (auto& n : pe.notes) put("note: %s\n", n.c_str());
     std::vector<SymbolCost> syms;

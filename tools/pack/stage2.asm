@@ -47,7 +47,6 @@ VAR S_pos, 4
 VAR S_c0, 4
 VAR S_c1, 4
 VAR S_bits, 4
-VAR S_xs, 4
 VAR S_xop, 4
 VAR S_nin, 4
 VAR S_nm, 4         ; number of mixers, 1 or 2
@@ -72,7 +71,7 @@ VAR S_k32, 4
 VAR S_dll, 4        ; the DLL being imported (named by a failed ordinal)
 VAR S_old, 4
 VAR S_n, 4          ; context models of the part
-VAR S_mask, 4       ; -> its masks
+VAR S_mask, 4       ; -> its { mask, sel } pairs
 VAR S_y, 4
 VAR S_pr, 4         ; protection table
 VAR S_xk, 1
@@ -85,15 +84,21 @@ VAR S_lr, 1
 VAR S_mix0, 1
 VAR S_mix1, 1
 VAR S_mml, 1
-VAR S_xmask, 2
-VAR A_x, 4 * 18     ; x[]: the model inputs
+VAR S_xv, 4 * 8     ; pk_byte_ctx's structural values; 0, 1, 2, 4, 5 are parser state
+%define S_xs     S_xv          ; x86 state: kind << 12 | bytes left << 9 | opcode
+%define S_xprev  S_xv + 4      ; the previous instruction's opcode
+%define S_xmodrm S_xv + 8      ; this instruction's ModRM | 0x100, or 0
+%define S_word   S_xv + 16     ; hash of the [A-Za-z0-9_] run before
+%define S_xprev2 S_xv + 20     ; the opcode before the previous one
 %if _o > 128
 %error state block too big for disp8
 %endif
 %define A_h   128   ; h[16]
 %define A_idx 192   ; idx[16]
 %define A_msm 256   ; msm[64] (u16)
-%define A_rt  384   ; rt[256] (u16); ends at 896 + 128 < PK_MODEL_RESERVE
+%define A_rt  384   ; rt[256] (u16)
+%define A_x   896   ; x[34]: the model inputs; ends at 1032 + 128 < PK_MODEL_RESERVE
+%define NIN   34    ; PK_NIN
 
 start:
     call .b
@@ -163,7 +168,7 @@ start:
     mov [ebp + S_mt], edi
     add edi, 4 << 18
     mov [ebp + S_w], edi
-    add edi, 2 * 256 * 18 * 4
+    add edi, 2 * 256 * NIN * 4
     mov [ebp + S_st], edi
     lea eax, [edi + 8192 + 8]
     mov [ebp + S_buf], eax
@@ -226,13 +231,11 @@ start:
     mov [ebp + S_n], ecx
     lea esi, [edi + 5]
     mov [ebp + S_mask], esi
-    add esi, ecx
-    inc ecx
-    inc ecx
+    lea esi, [esi + ecx * 2]
+    lea ecx, [ecx * 2 + 2]
     mov [ebp + S_nin], ecx
     lea edi, [ebp + S_limit]
     movsd
-    movsw
     movsb
     push esi                        ; next part
     ; pk_part
@@ -244,10 +247,23 @@ start:
     imul eax, ebx, 0x51ED27
     add eax, 0x1234567
     mov [ebp + S_salt], eax
-    mov edi, [ebp + S_w]
-    mov ecx, 2 * 256 * 18
+    mov edi, [ebp + S_w]            ; each weight set: n + 2 x 22000, then zeros
+    mov edx, 2 * 256                ; sets
+.wi:
+    mov ecx, [ebp + S_n]
+    push ecx
+    inc ecx
+    inc ecx
     mov eax, 22000
     rep stosd
+    pop eax
+    push NIN - 2
+    pop ecx
+    sub ecx, eax
+    xor eax, eax
+    rep stosd
+    dec edx
+    jnz .wi
     and dword [ebp + S_mlen], 0
     call byte_ctx
 
@@ -270,10 +286,24 @@ start:
     shr eax, cl
     mov [ebp + A_idx + ebx * 4], eax
     mov eax, [esi + eax * 4]
+    mov edx, eax
     shr eax, 20
     xor ah, 8                       ; ^ 2048
     movsx eax, word [edi + eax * 2]
     mov [ebp + A_x + ebx * 4], eax
+    and edx, 1023                   ; newness: 256 >> min(count, 8)
+    push ecx
+    mov ecx, edx
+    cmp ecx, 8
+    jbe .pn
+    mov cl, 8
+.pn:
+    mov eax, 256
+    shr eax, cl
+    pop ecx
+    mov edx, [ebp + S_n]
+    add edx, ebx
+    mov [ebp + A_x + 8 + edx * 4], eax
     inc ebx
     jmp .pi
 .pm:                                ; match model
@@ -324,7 +354,7 @@ start:
     mov edx, ebx
     shl edx, 8
     add eax, edx
-    imul eax, eax, 18 * 4
+    imul eax, eax, NIN * 4
     mov [ebp + S_ws + ebx * 4], eax
     mov esi, [ebp + S_w]
     add esi, eax
@@ -497,6 +527,25 @@ start:
     push eax
     call x86parse
     pop eax
+    mov edx, eax                    ; the word hash: [A-Za-z0-9_] continue it, others end it
+    or dl, 32
+    sub dl, 'a'
+    cmp dl, 26
+    jb .wa
+    mov dl, al
+    sub dl, '0'
+    cmp dl, 10
+    jb .wa
+    cmp al, '_'
+    je .wa
+    and dword [ebp + S_word], 0
+    jmp .wd
+.wa:
+    mov edx, [ebp + S_word]
+    lea edx, [edx + eax + 1]
+    imul edx, edx, 0x6F4F2A35
+    mov [ebp + S_word], edx
+.wd:
     mov [ebp + S_c1], eax
     mov dword [ebp + S_c0], 1
     and dword [ebp + S_bits], 0
@@ -787,31 +836,42 @@ mixctx:
 
 ; pk_byte_ctx; clobbers all but ebp
 byte_ctx:
+    mov eax, [ebp + S_pos]          ; the computed structural values: 3, 6, 7
+    and eax, 3
+    mov [ebp + S_xv + 12], eax
+    mov eax, [ebp + S_xs]
+    mov edx, eax
+    shr eax, 9
+    mov [ebp + S_xv + 24], eax
+    and edx, 0x1FF
+    mov [ebp + S_xv + 28], edx
     xor ecx, ecx
 .bc:
     cmp ecx, [ebp + S_n]
     jae .ret
     mov esi, [ebp + S_mask]
-    movzx edx, byte [esi + ecx]
+    movzx edx, word [esi + ecx * 2] ; mask | sel << 8
     mov eax, [ebp + S_salt]
     add eax, ecx
     imul eax, eax, 0x9E3779B1
     add eax, edx
-    movzx ebx, word [ebp + S_xmask]
-    bt ebx, ecx
-    jnc .nx
-    imul ebx, [ebp + S_xs], 0x7F4A7C15
-    lea eax, [eax + ebx + 2]
-.nx:
     mov esi, [ebp + S_buf]
     add esi, [ebp + S_pos]
+    lea ebx, [ebp + S_xv]
     push ecx
     mov edi, 1                      ; 1 + (k << 8)
 .hk:
     dec esi
+    cmp edi, 8 << 8
+    jb .hb
+    mov ecx, [ebx]                  ; k >= 8: structural value k - 8
+    add ebx, 4
+    jmp .hm
+.hb:
+    movzx ecx, byte [esi]           ; k < 8: the byte at distance k + 1
+.hm:
     shr edx, 1
     jnc .hn
-    movzx ecx, byte [esi]
     add eax, ecx
     add eax, edi
     imul eax, eax, 0x2F0B4C27
@@ -865,7 +925,12 @@ x86parse:
     jne .out
     mov byte [ebp + S_xo16], 1
     jmp .out
-.k0p:
+.k0p:                               ; an instruction starts: shift the opcode history
+    mov esi, [ebp + S_xprev]
+    mov [ebp + S_xprev2], esi
+    mov esi, [ebp + S_xop]
+    mov [ebp + S_xprev], esi
+    and dword [ebp + S_xmodrm], 0
     cmp dl, 15
     jne .k0q
     mov al, 1                       ; 0F escape
@@ -914,6 +979,8 @@ x86parse:
     mov al, 2
     jmp .n1
 .k2:                                ; ModRM
+    mov [ebp + S_xmodrm], ecx
+    inc byte [ebp + S_xmodrm + 1]   ; | 0x100
     mov edx, ecx
     shr edx, 6
     mov [ebp + S_xmod], dl
