@@ -606,8 +606,9 @@ class PackedOutput(unittest.TestCase):
             with self.subTest(name=name):
                 r, out, rep, js = self.results[name]
                 self.assertEqual(r.returncode, 0, r.stderr)
-                self.assertRegex(r.stdout, r"packed \d+ bytes, unpacked \d+ bytes; (xz raw x86 lzma1 9e \d+ bytes; "
-                                           r"ratio [0-9.]+|xz not found)")
+                self.assertRegex(r.stdout, r"packed \d+ bytes, unpacked \d+ bytes; stream \d+ bytes = "
+                                           r"[0-9.]+ x best raw LZMA \d+ \(x86, lc\d lp\d pb\d\); "
+                                           r"fixed cost \d+ bytes \(headers \d+, .*\) \+ padding \d+; ")
                 self.assertRegex(r.stdout, r"pack [0-9.]+s, depack [0-9.]+s")
                 self.assertLess(os.path.getsize(out), os.path.getsize(fixture(name)))
 
@@ -716,6 +717,8 @@ class PackedOutput(unittest.TestCase):
                     p["stub_stage2"] + j["stream_bytes"] + p["padding"]
                 self.assertGreaterEqual(j["packed_bytes"] - raw, 0)
                 self.assertLess(j["packed_bytes"] - raw, 16)
+                self.assertEqual(j["fixed_bytes"], j["packed_bytes"] - j["stream_bytes"] - p["padding"])
+                self.assertGreater(j["best_raw_lzma_bytes"], 0)
                 coded = p["segment_table"] + p["code"] + p["data"] + p["import_names"]
                 self.assertLess(abs(coded - j["stream_bytes"]), 8 + 0.002 * coded)
                 # the symbols are the report's, figure for figure

@@ -88,6 +88,9 @@ def measure(build):
     if figures:
         for part, key in PACK_PARTS.items():
             entries.append((key, round(figures["parts"][part])))
+        entries.append(("pack.stream", figures["stream_bytes"]))
+        entries.append(("pack.fixed_cost", figures["fixed_bytes"]))
+        entries.append(("pack.padding", figures["parts"]["padding"]))
     pack = os.path.join(build, "pack")
     header = os.path.join(build, "win32", "gen-intro-unpacked", "shaders.h")
     shaders = header_strings(header) if os.path.exists(header) else {}
@@ -148,6 +151,13 @@ def main():
     head.append(f"intro.exe {values['exe.packed_bytes']} bytes of 65536 "
                 f"({65536 - values['exe.packed_bytes']} left); unpacked {values['exe.unpacked_bytes']}, "
                 f"xz raw LZMA of the unpacked exe {values['exe.unpacked_lzma_bytes']}")
+    figures = pack_figures(build)
+    if figures:
+        # the packer's two figures of merit, on one line every build
+        lzma = figures["best_raw_lzma_bytes"]
+        ratio = f"{figures['stream_bytes'] / lzma:.3f} x the best raw LZMA ({lzma})" if lzma > 0 else "no LZMA figure"
+        head.append(f"packer: stream {figures['stream_bytes']} = {ratio}; fixed cost "
+                    f"{figures['fixed_bytes']} + padding {figures['parts']['padding']}")
     if os.path.exists(report):
         head.append("packer report: " + report)
     text = "\n".join(head + lines) + "\n"

@@ -793,7 +793,6 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
 {
     PartFigures f = part_figures(s, c);
     long xz = lz.preset;
-    double ratio = xz > 0 ? (double)out.size() / xz : 0;
     uint32_t pad = (uint32_t)l.pack.size() - l.pack_used;
     std::ostringstream rep;
     char line[512];
@@ -845,19 +844,28 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
                 e.sym.size ? e.packed * 8 / e.sym.size : 0.0, e.sym.addr,
                 pretty_label(e.sym.name).c_str());
     }
-    size_t stub_bytes = stubs.stage1.flat.size() + l.s2c.size();
-    char head[512];
-    if (xz > 0)
-        snprintf(head, sizeof head,
-                 "pack: %s: packed %zu bytes, unpacked %zu bytes; xz raw x86 lzma1 9e %ld bytes; "
-                 "ratio %.3f; stub %zu bytes; pack %.2fs, depack %.2fs\n",
-                 o.out.c_str(), out.size(), file.size(), xz, ratio, stub_bytes, c.t_pack,
-                 c.t_depack);
+    // the headline: what the model achieves (the stream against the best raw LZMA of the
+    // same input) and what the exe pays on top of it (everything but the stream and the
+    // file alignment padding), on one line every build
+    uint32_t fixed = (uint32_t)out.size() - (uint32_t)c.comp.size() - pad;
+    char lzma_text[96];
+    if (lz.best > 0)
+        snprintf(lzma_text, sizeof lzma_text, "%.3f x best raw LZMA %ld (x86, lc%d lp%d pb%d)",
+                 (double)c.comp.size() / (double)lz.best, lz.best, lz.lc, lz.lp, lz.pb);
     else
-        snprintf(head, sizeof head,
-                 "pack: %s: packed %zu bytes, unpacked %zu bytes; xz not found; stub %zu bytes; "
-                 "pack %.2fs, depack %.2fs\n",
-                 o.out.c_str(), out.size(), file.size(), stub_bytes, c.t_pack, c.t_depack);
+        snprintf(lzma_text, sizeof lzma_text, "no LZMA figure (liblzma failed)");
+    char exports_text[32] = "";
+    if (l.exp_size)
+        snprintf(exports_text, sizeof exports_text, ", exports %u",
+                 l.exp_size + l.exp_off - l.exp_values);
+    char head[640];
+    snprintf(head, sizeof head,
+             "pack: %s: packed %zu bytes, unpacked %zu bytes; stream %zu bytes = %s; fixed cost %u "
+             "bytes (headers %u, stage 1 %zu, stage 2 %zu, imports %u%s) + padding %u; pack "
+             "%.2fs, depack %.2fs\n",
+             o.out.c_str(), out.size(), file.size(), c.comp.size(), lzma_text, fixed, l.hdr_size,
+             stubs.stage1.flat.size(), l.s2c.size(), l.imp_end - l.imp_off, exports_text, pad,
+             c.t_pack, c.t_depack);
 
     // the same figures as data, for the size ledger and other tools
     std::ostringstream js;
@@ -868,7 +876,8 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
     };
     js << "{\n  \"input\": " << json_string(o.in) << ",\n  \"output\": " << json_string(o.out)
        << ",\n  \"packed_bytes\": " << out.size() << ",\n  \"unpacked_bytes\": " << file.size()
-       << ",\n  \"xz_raw_bytes\": " << xz << ",\n  \"stream_bytes\": " << c.comp.size()
+       << ",\n  \"xz_raw_bytes\": " << xz << ",\n  \"best_raw_lzma_bytes\": " << lz.best
+       << ",\n  \"stream_bytes\": " << c.comp.size() << ",\n  \"fixed_bytes\": " << fixed
        << ",\n  \"pack_seconds\": " << fixed1(c.t_pack)
        << ",\n  \"parts\": {\n    \"headers\": " << l.hdr_size
        << ",\n    \"stub_stage1\": " << stubs.stage1.flat.size()
