@@ -608,7 +608,7 @@ class PackedOutput(unittest.TestCase):
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assertRegex(r.stdout, r"packed \d+ bytes, unpacked \d+ bytes; stream \d+ bytes = "
                                            r"[0-9.]+ x best raw LZMA \d+ \(x86, lc\d lp\d pb\d\); "
-                                           r"fixed cost \d+ bytes \(headers \d+, .*\) \+ padding \d+; ")
+                                           r"fixed cost \d+ bytes \(headers \d+ .*\) \+ padding \d+; ")
                 self.assertRegex(r.stdout, r"pack [0-9.]+s, depack [0-9.]+s")
                 self.assertLess(os.path.getsize(out), os.path.getsize(fixture(name)))
 
@@ -652,11 +652,15 @@ class PackedOutput(unittest.TestCase):
                 self.assertEqual(oh.SizeOfImage, end)
                 ep = pe.get_section_by_rva(oh.AddressOfEntryPoint)
                 self.assertTrue(ep.Characteristics & 0x20000000, "entry point executable")
+                # the original image lands in one RW section without file data; stage 2 gives
+                # each original section its own protection once it is unpacked (pack_wine
+                # checks them at run time with fixture_mem)
                 for s in src.sections:
-                    if s.Characteristics & 0x20000000:
-                        d = pe.get_section_by_rva(s.VirtualAddress + shift)
-                        self.assertIsNotNone(d)
-                        self.assertTrue(d.Characteristics & 0x20000000, "code lands in an executable section")
+                    d = pe.get_section_by_rva(s.VirtualAddress + shift)
+                    self.assertIsNotNone(d)
+                    self.assertEqual(d.SizeOfRawData, 0)
+                    self.assertTrue(d.Characteristics & 0x80000000, "writable until stage 2 runs")
+                self.assertEqual(len(pe.sections), 2)
                 imports = {(e.dll.lower(), i.name) for e in pe.DIRECTORY_ENTRY_IMPORT for i in e.imports}
                 self.assertEqual(imports, {(b"kernel32.dll", b"GetModuleHandleA"),
                                            (b"kernel32.dll", b"GetProcAddress")})
@@ -701,6 +705,26 @@ class PackedOutput(unittest.TestCase):
             self.assertGreater(section.SizeOfRawData, 0, "the value is in the file, not unpacked")
         src = pefile.PE(fixture("fixture_exports"))
         self.assertEqual({e.name for e in src.DIRECTORY_ENTRY_EXPORT.symbols}, set(found))
+
+    def test_unaligned_layout(self):
+        # --unaligned: the file ends at .pack's last byte (SizeOfRawData not a multiple of
+        # FileAlignment); pefile loads it without a warning; pack_wine runs it
+        import pefile
+        out = os.path.join(self.tmp, "unaligned.exe")
+        r = run_pack(fixture("fixture_big"), "-o", out, "--unaligned", "--json", out + ".json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        aligned = self.results["fixture_big"][1]
+        with open(out + ".json") as f:
+            j = json.load(f)
+        self.assertEqual(j["parts"]["padding"], 0)
+        size = os.path.getsize(out)
+        self.assertNotEqual(size % 0x200, 0)
+        pe = pefile.PE(out)
+        pe.full_load()
+        self.assertEqual(pe.get_warnings(), [])
+        self.assertEqual(pe.sections[0].PointerToRawData + pe.sections[0].SizeOfRawData, size)
+        self.assertLess(size, 0x200 + pe.sections[0].SizeOfRawData + 0x200)
+        self.assertEqual(os.path.getsize(aligned) % 0x200, 0, "the default layout stays aligned")
 
     def test_json_sidecar(self):
         for name in FIXTURE_NAMES:
@@ -771,10 +795,13 @@ class WineHardening(WineRuns, unittest.TestCase):
         cls.cases["imports_size0"] = p
         # DWORD exports (issue 15 item 6): GetProcAddress on itself reads them back
         cls.cases["exports"] = fixture("fixture_exports")
+        # issue 17 item 3: the layout whose file size is not a multiple of 512 (--unaligned)
+        cls.cases["unaligned"] = fixture("fixture_big")
         cls.packed = {}
         for name, src in list(cls.cases.items()) + [("memory", fixture("fixture_mem"))]:
             out = os.path.join(cls.tmp, name + ".packed.exe")
-            cls.packed[name] = (run_pack(src, "-o", out, "--fast"), out)
+            extra = ["--unaligned"] if name == "unaligned" else []
+            cls.packed[name] = (run_pack(src, "-o", out, "--fast", *extra), out)
         cls.wine_session = WineSession()
 
     def test_model_memory_is_freed(self):
@@ -787,7 +814,9 @@ class WineHardening(WineRuns, unittest.TestCase):
         rc0, out0 = self.wine(fixture("fixture_mem"))
         rc1, out1 = self.wine(out)
         self.assertEqual(rc1, rc0)
+        # the same checksum, and the same protections of code, constants and variables
         self.assertEqual(out1.split(b";")[0], out0.split(b";")[0])
+        self.assertIn(b"protect 20 2 ", out0)
         ws0, peak0, commit0 = map(int, re.search(pattern, out0).groups())
         ws1, peak1, commit1 = map(int, re.search(pattern, out1).groups())
         print(f"\nunpacked: working set {ws0} KB, commit {commit0} KB; packed: working set "

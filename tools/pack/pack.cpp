@@ -63,6 +63,28 @@ constexpr uint32_t SECTION_ALIGN = 0x1000;
 constexpr uint32_t STAGE2_MAGIC = 0x54534B50u; // 'PKST'
 constexpr uint32_t STAGE1_MAGIC = 0x31534B50u; // 'PKS1'
 
+// The headers' 512 bytes hold more than headers (the loader reads only e_magic and e_lfanew
+// of the DOS header, and the rest of the page after the section table is free):
+//   0x000 'MZ' | 0x002 hint/name GetModuleHandleA | 0x016 hint/name GetProcAddress
+//   0x03C e_lfanew | 0x040 PE header, optional header (16 directories)
+//   0x138 section table: .pack (RX: stage 1, exports, stage 2, stream), .data (RW, no file
+//         data: the original image and stage 2's .bss; stage 2 sets the original sections'
+//         own protections)
+//   0x188 IAT [GetModuleHandleA, GetProcAddress, 0] (no ILT: the loader reads the names
+//         through the IAT) | 0x194 import descriptor + null descriptor
+//   0x1BC stage 1's parameter block (stage1.asm PARAMS_RVA) + "kernel32.dll\0VirtualProtect\0"
+constexpr uint32_t HDR_SIZE = 0x200;
+constexpr uint32_t HDR_HINT1 = 0x02, HDR_HINT2 = 0x16;
+constexpr uint32_t HDR_PE = 0x40;
+constexpr uint32_t HDR_SECTIONS = HDR_PE + 4 + 20 + 224;
+constexpr uint32_t HDR_NSEC = 2;
+constexpr uint32_t HDR_IAT = HDR_SECTIONS + 40 * HDR_NSEC;
+constexpr uint32_t HDR_IMPORT = HDR_IAT + 12;
+constexpr uint32_t HDR_PARAMS = HDR_IMPORT + 40;
+constexpr uint32_t HDR_STRINGS = HDR_PARAMS + 28; // "kernel32.dll\0VirtualProtect\0"
+static_assert(HDR_HINT2 + 2 + 15 <= 0x3C, "hint/name entries overlap e_lfanew");
+static_assert(HDR_STRINGS + 28 <= HDR_SIZE, "the headers' slack is full");
+
 // The whole input; refuses a folder, an unreadable or an oversized file with the reason.
 Bytes read_input(const std::string& path)
 {
@@ -141,6 +163,7 @@ LzmaFigures raw_lzma(const Bytes& data)
 struct Options {
     std::string in, out, map, report, json;
     bool model_only = false, x86 = false, verbose = false;
+    bool unaligned = false; // --unaligned: no padding after .pack's last byte (README)
     int search = 0; // model search: codings per part (0: the default configs as they are)
 };
 
@@ -250,18 +273,14 @@ Stubs load_stubs()
             break;
         }
     if (!s.stage2.params) throw std::runtime_error("stage 2: parameter block not found");
-    // stage 1: flat and position-independent, parameters after 'PKS1'
+    // stage 1: flat and position-independent; its parameter block lives in the headers
+    // at the RVA its 8-byte trailer ('PKS1', RVA) names, which must be this layout's
     s.stage1.flat.assign(pack_stage1_bin, pack_stage1_bin + sizeof pack_stage1_bin);
-    for (size_t i = 0; i + 32 <= s.stage1.flat.size(); i += 4)
-        if (rd32(s.stage1.flat, i) == STAGE1_MAGIC) {
-            s.stage1.params = (uint32_t)i;
-            break;
-        }
-    if (!s.stage1.params) throw std::runtime_error("stage 1: parameter block not found");
-    // stage 2 takes the IAT pointer and these strings from stage 1's block
-    if (s.stage1.flat.size() < s.stage1.params + 32 + 28 ||
-        memcmp(&s.stage1.flat[s.stage1.params + 32], "kernel32.dll\0VirtualProtect\0", 28))
-        throw std::runtime_error("stage 1: parameter block layout");
+    size_t n1 = s.stage1.flat.size();
+    if (n1 < 8 || rd32(s.stage1.flat, n1 - 8) != STAGE1_MAGIC ||
+        rd32(s.stage1.flat, n1 - 4) != HDR_PARAMS)
+        throw std::runtime_error("stage 1: trailer (parameter block RVA) does not match pack");
+    s.stage1.flat.resize(n1 - 8);
     return s;
 }
 
@@ -382,20 +401,15 @@ void verify(Coded& c, const Streams& s)
 
 // ------------------------------------------------------------------ layout
 
-struct OutSection {
-    std::string name;
-    uint32_t rva, vsize, ch;
-};
-
 struct Layout {
-    uint32_t first_rva = 0;       // of the original image
-    uint32_t shift = 0;           // D: the original sections move up by this, ImageBase down
-    uint32_t base = 0;            // the packed exe's ImageBase
-    std::vector<OutSection> orig; // the original sections, merged by class
+    uint32_t first_rva = 0; // of the original image
+    uint32_t shift = 0;     // D: the original sections move up by this, ImageBase down
+    uint32_t base = 0;      // the packed exe's ImageBase
+    Bytes hdr;              // the 512 bytes of headers (and what lives in their slack)
     uint32_t hdr_size = 0;
     Bytes pack;                                     // .pack raw data, padded to the file alignment
     uint32_t pack_used = 0;                         // ... of which used
-    uint32_t imp_off = 0, iat_off = 0, imp_end = 0; // kernel32 import table in .pack
+    uint32_t imp_off = 0, iat_off = 0, imp_end = 0; // kernel32 import table outside the headers
     uint32_t exp_off = 0, exp_size = 0;             // export directory in .pack (or none)
     uint32_t exp_values = 0;                        // ... and the values in front of it
     Bytes s2;                                       // stage 2 + metadata, raw
@@ -520,48 +534,31 @@ Bytes stage2_metadata(const PeImage& pe, const Streams& s, const Coded& c, uint3
 // The shift D is the smallest 64 KB multiple (at least min_shift) that leaves room below
 // the original first section for .pack.
 Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const Stubs& stubs,
-                    uint32_t min_shift)
+                    uint32_t min_shift, bool unaligned)
 {
     Layout l;
     const Stub& stage1 = stubs.stage1;
     const Stub& stage2 = stubs.stage2;
     l.first_rva = pe.secs[0].rva;
-    // section table: .pack, merged original classes, .bss
-    for (auto& sec : pe.secs) {
-        bool isx = is_code_section(sec.ch);
-        uint32_t vs = align_up(sec.vsize, SECTION_ALIGN);
-        if (!l.orig.empty() && ((l.orig.back().ch & 0x20000000) != 0) == isx)
-            l.orig.back().vsize += vs;
-        else
-            l.orig.push_back(
-                {isx ? ".text" : ".data", sec.rva, vs, isx ? 0x60000020u : 0xC0000080u});
-    }
-    uint32_t nsec_out = (uint32_t)l.orig.size() + 2;
-    l.hdr_size = align_up(0x40 + 4 + 20 + 224 + 40 * nsec_out, FILE_ALIGN);
+    l.hdr_size = HDR_SIZE;
+    l.hdr.assign(HDR_SIZE, 0);
+    Bytes& hdr = l.hdr;
+    // the kernel32 imports, in the headers (see HDR_*): IAT, descriptor, the DLL name in
+    // stage 1's parameter block
+    const char *fn1 = "GetModuleHandleA", *fn2 = "GetProcAddress";
+    memcpy(&hdr[HDR_HINT1 + 2], fn1, strlen(fn1));
+    memcpy(&hdr[HDR_HINT2 + 2], fn2, strlen(fn2));
+    memcpy(&hdr[HDR_STRINGS], "kernel32.dll\0VirtualProtect\0", 28);
+    wr32(hdr, HDR_IAT, HDR_HINT1);
+    wr32(hdr, HDR_IAT + 4, HDR_HINT2);
+    wr32(hdr, HDR_IMPORT + 12, HDR_STRINGS);
+    wr32(hdr, HDR_IMPORT + 16, HDR_IAT);
+    l.imp_off = l.imp_end = 0; // nothing of the import table is outside the headers
+    l.iat_off = HDR_IAT;
 
     Bytes& pack = l.pack;
     pack = stage1.flat;
     while (pack.size() % 4) pack.push_back(0);
-    l.imp_off = (uint32_t)pack.size();
-    // descriptor[2] | ILT[3] | IAT[3] | hint/names (the DLL name is in stage 1)
-    uint32_t ilt_off = l.imp_off + 40;
-    l.iat_off = ilt_off + 12;
-    uint32_t hn_off = l.iat_off + 12;
-    const char *fn1 = "GetModuleHandleA", *fn2 = "GetProcAddress";
-    uint32_t hn1 = hn_off, hn2 = hn1 + align_up(2 + (uint32_t)strlen(fn1) + 1, 2);
-    // the DLL name is stage 1's "kernel32.dll" (checked in load_stubs)
-    uint32_t dll_off = stage1.params + 32;
-    l.imp_end = hn2 + 2 + (uint32_t)strlen(fn2) + 1;
-    pack.resize(l.imp_end, 0); // stage 2 follows, read bytewise
-    wr32(pack, l.imp_off + 0, pack_rva(ilt_off));
-    wr32(pack, l.imp_off + 12, pack_rva(dll_off));
-    wr32(pack, l.imp_off + 16, pack_rva(l.iat_off));
-    wr32(pack, ilt_off, pack_rva(hn1));
-    wr32(pack, ilt_off + 4, pack_rva(hn2));
-    wr32(pack, l.iat_off, pack_rva(hn1));
-    wr32(pack, l.iat_off + 4, pack_rva(hn2));
-    memcpy(&pack[hn1 + 2], fn1, strlen(fn1));
-    memcpy(&pack[hn2 + 2], fn2, strlen(fn2));
     append_exports(l, pe);
 
     Bytes meta = stage2_metadata(pe, s, c, l.first_rva);
@@ -603,10 +600,9 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     for (int k = 0; k <= 32; k++)
         wr16(s2, p2 + 16 + 128 + 64 + 2 * k, (uint16_t)pk_squash((k - 16) * 128));
     wr32(s2, p2 + 8, l.model_bytes);
-    // stage 1's parameter block (stage 2 reads the IAT pointer and the two
-    // strings there: stage1.asm keeps p_iat at +20, "kernel32.dll" at +28,
-    // "VirtualProtect" right after it)
-    wr32(s2, p2 + 12, l.base + 0x1000 + stage1.params + 4);
+    // stage 1's parameter block (stage 2 reads the IAT pointer at +20 and the two
+    // strings at +28 there)
+    wr32(s2, p2 + 12, l.base + HDR_PARAMS);
     // the blob (the compressed stream) follows stage 2; its address depends on
     // the compressed size of stage 2, which depends on that address: iterate
     // until it is stable
@@ -628,17 +624,16 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
     pack.insert(pack.end(), c.comp.begin(), c.comp.end());
     if (pack.size() > pack_raw_est) throw std::runtime_error("internal error: layout estimate");
     l.pack_used = (uint32_t)pack.size();
-    pack.resize(align_up((uint32_t)pack.size(), FILE_ALIGN), 0);
+    if (!unaligned) pack.resize(align_up((uint32_t)pack.size(), FILE_ALIGN), 0);
 
-    // stage 1 runs at base + 0x1000 (position-independent: no fixups)
-    uint32_t p1 = stage1.params;
-    wr32(pack, p1 + 4, l.base + 0x1000 + s2_off);
-    wr32(pack, p1 + 8, (uint32_t)l.s2c.size());
-    wr32(pack, p1 + 12, s2_va);
-    wr32(pack, p1 + 16, (uint32_t)s2.size());
-    wr32(pack, p1 + 20, tab_va);
-    wr32(pack, p1 + 24, l.base + 0x1000 + l.iat_off);
-    wr32(pack, p1 + 28, s2_va + stage2.entry);
+    // stage 1 runs at base + 0x1000 (position-independent: no fixups); its parameters
+    wr32(hdr, HDR_PARAMS + 0, l.base + 0x1000 + s2_off);
+    wr32(hdr, HDR_PARAMS + 4, (uint32_t)l.s2c.size());
+    wr32(hdr, HDR_PARAMS + 8, s2_va);
+    wr32(hdr, HDR_PARAMS + 12, (uint32_t)s2.size());
+    wr32(hdr, HDR_PARAMS + 16, tab_va);
+    wr32(hdr, HDR_PARAMS + 20, l.base + HDR_IAT);
+    wr32(hdr, HDR_PARAMS + 24, s2_va + stage2.entry);
     return l;
 }
 
@@ -647,15 +642,14 @@ Layout build_layout(const PeImage& pe, const Streams& s, const Coded& c, const S
 Bytes write_headers(const PeImage& pe, const Layout& l, const Stubs& stubs)
 {
     uint32_t pack_raw = (uint32_t)l.pack.size();
-    uint32_t nsec_out = (uint32_t)l.orig.size() + 2;
-    Bytes out(l.hdr_size, 0);
+    Bytes out = l.hdr;
     out[0] = 'M';
     out[1] = 'Z';
-    wr32(out, 0x3C, 0x40);
-    wr32(out, 0x40, 0x00004550);
-    uint32_t fh = 0x44, oh = fh + 20;
+    wr32(out, 0x3C, HDR_PE);
+    wr32(out, HDR_PE, 0x00004550);
+    uint32_t fh = HDR_PE + 4, oh = fh + 20;
     wr16(out, fh, 0x14C);
-    wr16(out, fh + 2, nsec_out);
+    wr16(out, fh + 2, HDR_NSEC);
     wr16(out, fh + 16, 224);
     // RELOCS_STRIPPED | EXECUTABLE_IMAGE | 32BIT_MACHINE (+ LARGE_ADDRESS_AWARE if the input had it)
     wr16(out, fh + 18, 0x0103 | (pe.file_ch & 0x0020));
@@ -688,18 +682,17 @@ Bytes write_headers(const PeImage& pe, const Layout& l, const Stubs& stubs)
         wr32(out, dd, pack_rva(l.exp_off));
         wr32(out, dd + 4, l.exp_size);
     }
-    wr32(out, dd + 8 * 1, pack_rva(l.imp_off));
+    wr32(out, dd + 8 * 1, HDR_IMPORT);
     wr32(out, dd + 8 * 1 + 4, 40);
-    if (pe.dir_rva[2] && pe.dir_size[2]) {
+    if (pe.dir_rva[2]) {
         wr32(out, dd + 8 * 2, l.shift + pe.dir_rva[2]);
         wr32(out, dd + 8 * 2 + 4, pe.dir_size[2]);
     }
-    wr32(out, dd + 8 * 12, pack_rva(l.iat_off));
+    wr32(out, dd + 8 * 12, HDR_IAT);
     wr32(out, dd + 8 * 12 + 4, 12);
-    uint32_t st = oh + 224, si = 0;
-    auto sect = [&](const char* name, uint32_t rva, uint32_t vs, uint32_t raw, uint32_t ptr,
-                    uint32_t ch) {
-        uint32_t o = st + 40 * si++;
+    auto sect = [&](uint32_t index, const char* name, uint32_t rva, uint32_t vs, uint32_t raw,
+                    uint32_t ptr, uint32_t ch) {
+        uint32_t o = HDR_SECTIONS + 40 * index;
         memcpy(&out[o], name, std::min<size_t>(8, strlen(name)));
         wr32(out, o + 8, vs);
         wr32(out, o + 12, rva);
@@ -707,9 +700,10 @@ Bytes write_headers(const PeImage& pe, const Layout& l, const Stubs& stubs)
         wr32(out, o + 20, ptr);
         wr32(out, o + 36, ch);
     };
-    sect(".pack", 0x1000, l.shift + l.first_rva - 0x1000, pack_raw, l.hdr_size, 0x60000060);
-    for (auto& s : l.orig) sect(s.name.c_str(), l.shift + s.rva, s.vsize, 0, 0, s.ch);
-    sect(".bss", l.mem_rva, l.mem_size, 0, 0, 0xC0000080);
+    // .pack: code, read, execute; .data: uninitialized data, read, write
+    uint32_t image_rva = l.shift + l.first_rva;
+    sect(0, ".pack", 0x1000, image_rva - 0x1000, pack_raw, l.hdr_size, 0x60000060);
+    sect(1, ".data", image_rva, l.size_image - image_rva, 0, 0, 0xC0000080);
     out.insert(out.end(), l.pack.begin(), l.pack.end());
     return out;
 }
@@ -810,7 +804,8 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
     put("%-34s %10zu   (%zu bytes unpacked: %zu code + tables, %zu metadata)\n",
         "stub stage 2 (order-0/1 compressed)", l.s2c.size(), l.s2.size(), stubs.stage2.flat.size(),
         l.meta_size);
-    put("%-34s %10u\n", "kernel32 import table (raw)", l.imp_end - l.imp_off);
+    put("%-34s %10u   (IAT, descriptor, names and stage 1's parameters: in the headers)\n",
+        "kernel32 import table (raw)", l.imp_end - l.imp_off);
     if (l.exp_size)
         put("%-34s %10u   (%zu DWORD exports)\n", "export directory (raw)",
             l.exp_size + l.exp_off - l.exp_values, pe.exports.size());
@@ -861,11 +856,10 @@ Report make_report(const Options& o, const PeImage& pe, const Bytes& file, const
     char head[640];
     snprintf(head, sizeof head,
              "pack: %s: packed %zu bytes, unpacked %zu bytes; stream %zu bytes = %s; fixed cost %u "
-             "bytes (headers %u, stage 1 %zu, stage 2 %zu, imports %u%s) + padding %u; pack "
+             "bytes (headers %u with the imports, stage 1 %zu, stage 2 %zu%s) + padding %u; pack "
              "%.2fs, depack %.2fs\n",
              o.out.c_str(), out.size(), file.size(), c.comp.size(), lzma_text, fixed, l.hdr_size,
-             stubs.stage1.flat.size(), l.s2c.size(), l.imp_end - l.imp_off, exports_text, pad,
-             c.t_pack, c.t_depack);
+             stubs.stage1.flat.size(), l.s2c.size(), exports_text, pad, c.t_pack, c.t_depack);
 
     // the same figures as data, for the size ledger and other tools
     std::ostringstream js;
@@ -929,7 +923,7 @@ int pack_exe(const Options& o)
         coded = model_search(streams, o);
         coded.t_pack = now_s() - t0;
         verify(coded, streams);
-        layout = build_layout(pe, streams, coded, stubs, shift);
+        layout = build_layout(pe, streams, coded, stubs, shift, o.unaligned);
         if (!pe.dir_rva[2] || layout.shift == shift) break;
         if (round == 4) throw std::runtime_error("internal error: resource layout does not settle");
         shift = layout.shift;
@@ -964,6 +958,8 @@ int main(int argc, char** argv)
             o.map = next();
         else if (a == "--report")
             o.report = next();
+        else if (a == "--unaligned")
+            o.unaligned = true;
         else if (a == "--json")
             o.json = next();
         else if (a == "--model-only") {

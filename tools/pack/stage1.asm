@@ -5,10 +5,15 @@
 ; model.h (pk_s1_p / pk_s1_update, coded by pk_dec_bit: this file must decode
 ; exactly what those C functions define), makes it executable, calls it, and
 ; returns into the original entry point with all loader registers restored.
-; Position-independent, so pack only fills the parameter block at the end.
+; Position-independent. Its parameter block is not here but in the slack of the
+; PE headers, at PARAMS_RVA (pack writes it there: the trailer below tells pack
+; where, and is not part of the output); stage 1 itself is the first byte of
+; .pack, at RVA 0x1000.
 ; Written in assembly because the C version of these few lines came to 540
 ; bytes; this is about two thirds of that.
 BITS 32
+
+%define PARAMS_RVA 0x1BC            ; pack.cpp's header layout (checked by pack)
 
 %define F_TAB    0                  ; stack frame while decoding
 %define F_IN     4
@@ -23,7 +28,7 @@ start:
     call .base
 .base:
     pop esi
-    add esi, params - .base         ; esi -> params
+    add esi, PARAMS_RVA - 0x1000 - (.base - start) ; esi -> params
     mov ebx, [esi + p_iat - params]
     lea eax, [esi + s_k32 - params]
     push eax
@@ -152,17 +157,19 @@ getbyte:
 .done:
     ret
 
-    align 4, db 0
-; stage2.asm reads p_iat (params + 20) and the two strings (params + 28) too:
-; keep this layout (pack checks the strings)
-magic:  dd 0x31534B50               ; 'PKS1': pack finds the block by this
-params:
-p_comp:  dd 0                       ; compressed stage 2
-p_clen:  dd 0
-p_dst:   dd 0                       ; where stage 2 runs (in .bss)
-p_n:     dd 0
-p_tab:   dd 0                       ; 65536 + 256 zeroed counters
-p_iat:   dd 0                       ; [GetModuleHandleA, GetProcAddress]
-p_entry: dd 0                       ; stage 2 entry
-s_k32:   db "kernel32.dll", 0
-s_vp:    db "VirtualProtect", 0
+; The parameter block, in the headers at PARAMS_RVA (stage2.asm reads p_iat and
+; the two strings too: pack writes them in this layout)
+p_comp  equ 0                       ; compressed stage 2
+p_clen  equ 4
+p_dst   equ 8                       ; where stage 2 runs (in .bss)
+p_n     equ 12
+p_tab   equ 16                      ; 65536 + 256 zeroed counters
+p_iat   equ 20                      ; [GetModuleHandleA, GetProcAddress]
+p_entry equ 24                      ; stage 2 entry
+s_k32   equ 28                      ; "kernel32.dll", 0
+s_vp    equ 28 + 13                 ; "VirtualProtect", 0
+params  equ 0
+
+; trailer for pack (stripped from the output): where the parameter block goes
+    dd 0x31534B50                   ; 'PKS1'
+    dd PARAMS_RVA
