@@ -1,10 +1,10 @@
 # Every test area registers its tests in a .cmake file beside them (included from
 # CMakeLists.txt, native build only). Names follow one pattern: <area>_<what>, lowercase (the
 # unit tests: unit_<Suite>.<Case>). Python test scripts use Debian's python3 (numpy, PIL and
-# pefile come from Debian packages); tools/pack/pack.cmake registers the packer's own tests.
+# pefile come from Debian packages).
 set(RUNNER ${CMAKE_BINARY_DIR}/intro-headless)
 set(T ${CMAKE_SOURCE_DIR}/tests)
 
-foreach(area unit shaders exe runner golden wine glslmin package pbr)
+foreach(area unit shaders exe runner golden wine glslmin pack package pbr)
     include(${T}/${area}/${area}.cmake)
 endforeach()

@@ -8,7 +8,8 @@ Shader figures come from glslmin's sidecar of the ship exe, build/intro-unpacked
 (written by CMake's intro_shader_header()): raw = source with includes resolved; embedded = the
 text the ship exe carries (minified); compressed = xz -9e raw LZMA1 of the embedded text; packed = the packer's own model
 on the same text (`pack --model-only`, data bytes without its few bytes of model config).
-Exe figures: sections of the unpacked exe, and the packer report's parts of build/intro.exe."""
+Exe figures: sections of the unpacked exe, and the packer's parts of build/intro.exe from its
+JSON sidecar (build/intro.exe.pack.json, written by intro_pack() in tools/pack/pack.cmake)."""
 import json
 import lzma
 import os
@@ -48,11 +49,20 @@ def packed_size(pack, data):
     return int(re.search(r"compressed (\d+) bytes", out).group(1))
 
 
-REPORT_PARTS = {  # pack report line prefix -> ledger key
-    "headers (file)": "pack.headers", "stub stage 1": "pack.stub_stage1", "stub stage 2": "pack.stub_stage2",
-    "kernel32 import table": "pack.import_table", "code (compressed)": "pack.code",
-    "data (compressed)": "pack.data", "import names": "pack.import_names",
+PACK_PARTS = {  # part in the packer's JSON sidecar -> ledger key
+    "headers": "pack.headers", "stub_stage1": "pack.stub_stage1", "stub_stage2": "pack.stub_stage2",
+    "import_table": "pack.import_table", "code": "pack.code", "data": "pack.data",
+    "import_names": "pack.import_names",
 }
+
+
+def pack_figures(build):
+    """The packer's JSON sidecar of build/intro.exe, or None before the first pack."""
+    path = os.path.join(build, "intro.exe.pack.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
 
 
 def measure(build):
@@ -70,13 +80,13 @@ def measure(build):
         entries.append((f"exe.section.{kind}", size))
     with open(unpacked, "rb") as f:
         entries.append(("exe.unpacked_lzma_bytes", lzma_raw(f.read())))
-    report = os.path.join(build, "intro.exe.report.txt")
-    if os.path.exists(report):
-        for line in open(report):
-            for prefix, key in REPORT_PARTS.items():
-                if line.startswith(prefix):
-                    value = re.findall(r"\s(\d+(?:\.\d+)?)", line[len(prefix):])[0]  # first figure
-                    entries.append((key, round(float(value))))
+    figures = pack_figures(build)
+    if figures:
+        for part, key in PACK_PARTS.items():
+            entries.append((key, round(figures["parts"][part])))
+        entries.append(("pack.stream", figures["stream_bytes"]))
+        entries.append(("pack.fixed_cost", figures["fixed_bytes"]))
+        entries.append(("pack.padding", figures["parts"]["padding"]))
     pack = os.path.join(build, "pack")
     map_file = os.path.join(build, "intro-unpacked.map")
     kept = open(map_file).read() if os.path.exists(map_file) else ""
@@ -137,6 +147,13 @@ def main():
     head.append(f"intro.exe {values['exe.packed_bytes']} bytes of 65536 "
                 f"({65536 - values['exe.packed_bytes']} left); unpacked {values['exe.unpacked_bytes']}, "
                 f"xz raw LZMA of the unpacked exe {values['exe.unpacked_lzma_bytes']}")
+    figures = pack_figures(build)
+    if figures:
+        # the packer's two figures of merit, on one line every build
+        lzma = figures["best_raw_lzma_bytes"]
+        ratio = f"{figures['stream_bytes'] / lzma:.3f} x the best raw LZMA ({lzma})" if lzma > 0 else "no LZMA figure"
+        head.append(f"packer: stream {figures['stream_bytes']} = {ratio}; fixed cost "
+                    f"{figures['fixed_bytes']} + padding {figures['parts']['padding']}")
     if os.path.exists(report):
         head.append("packer report: " + report)
     text = "\n".join(head + lines) + "\n"

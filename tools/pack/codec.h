@@ -19,18 +19,19 @@ struct Part {
     PkCfg cfg;
 };
 
-inline std::vector<uint8_t> cfg_bytes(const PkCfg &c)
+inline std::vector<uint8_t> cfg_bytes(const PkCfg& c)
 {
     std::vector<uint8_t> v;
     v.push_back(c.n);
-    for (int i = 0; i < c.n; i++) v.push_back(c.mask[i]);
+    for (int i = 0; i < c.n; i++) {
+        v.push_back(c.mask[i]);
+        v.push_back(c.sel[i]);
+    }
     v.push_back(c.limit);
     v.push_back(c.lr);
     v.push_back(c.mix[0]);
     v.push_back(c.mix[1]);
     v.push_back(c.mml);
-    v.push_back((uint8_t)c.xmask);
-    v.push_back((uint8_t)(c.xmask >> 8));
     return v;
 }
 
@@ -39,11 +40,12 @@ inline uint32_t mem_size(uint32_t tbits, uint32_t total)
     return PK_MODEL_RESERVE + PK_MEM_FIXED + PK_MEM_HT(tbits) + total + 64;
 }
 
-// hash table size: no collision check, so keep the load low (2^24 slots = 64 MB at most)
+// hash table size: no collision check, so keep the load low (2^24 slots = 64 MB at most;
+// the intro's 41 KB get 2^24: 48 bytes smaller than with 2^23, and stage 2 frees it all)
 inline uint32_t choose_tbits(uint32_t total)
 {
     uint32_t b = 16;
-    while (b < 24 && (1u << b) < total * 8u * 16u) b++;
+    while (b < 24 && (1u << b) < total * 8u * 32u) b++;
     return b;
 }
 
@@ -52,27 +54,36 @@ struct Mem {
     explicit Mem(size_t n) : p(new uint8_t[n]()) {}
 };
 
-// defaults: what the search found for the intro's code and data (they carry
-// over to other x86 code well); --fast uses them as they are
+// defaults: what a greedy search over { byte mask, structural values } pairs found for
+// the intro's code and data (they carry over to intro-test.exe and the fixtures); the
+// packer uses them as they are unless asked to search
 inline PkCfg default_cfg(bool code)
 {
     PkCfg c;
     memset(&c, 0, sizeof c);
-    static const uint8_t mc[] = {0x00, 0x01, 0x02, 0x04, 0x03, 0x08, 0xA0};
-    static const uint8_t md[] = {0x00, 0x01, 0x03, 0x02, 0x0C, 0x05, 0x07, 0xAA, 0x88};
-    const uint8_t *m = code ? mc : md;
-    c.n = code ? sizeof mc : sizeof md;
-    for (int i = 0; i < c.n; i++) c.mask[i] = m[i];
+    // { mask, sel }: sel bits are pk_byte_ctx's structural values (0 x86 state, 1 previous
+    // opcode, 2 ModRM, 3 column, 4 word, 5 opcode before, 6 field and bytes left, 7 opcode)
+    static const uint8_t CODE_MODELS[][2] = {{0x00, 0x01}, {0x04, 0x01}, {0xA0, 0x01},
+                                             {0x00, 0x40}, {0x01, 0x50}, {0x02, 0x03},
+                                             {0x00, 0x44}, {0x01, 0xC0}, {0x0C, 0x21}};
+    static const uint8_t DATA_MODELS[][2] = {{0x00, 0x00}, {0x01, 0x00}, {0x03, 0x00}, {0x02, 0x00},
+                                             {0x05, 0x00}, {0x07, 0x00}, {0xAA, 0x00}, {0x88, 0x00},
+                                             {0x00, 0x10}, {0x01, 0x08}};
+    const uint8_t(*m)[2] = code ? CODE_MODELS : DATA_MODELS;
+    c.n = code ? sizeof CODE_MODELS / 2 : sizeof DATA_MODELS / 2;
+    for (int i = 0; i < c.n; i++) {
+        c.mask[i] = m[i][0];
+        c.sel[i] = m[i][1];
+    }
     c.limit = code ? 14 : 10;
     c.lr = 31;
     c.mix[0] = code ? 5 : 2;
     c.mix[1] = code ? 2 : 1;
     c.mml = 5;
-    c.xmask = code ? 0x0069 : 0;
     return c;
 }
 
-static inline const float *cost_table()
+static inline const float* cost_table()
 {
     static float t[4097];
     static bool init = false;
@@ -84,19 +95,35 @@ static inline const float *cost_table()
     return t;
 }
 
+// -log2(i / 4096) in 1/65536 bit: the search compares integers, so its choices do not depend
+// on float summation order (and so never on the compiler or the machine).
+constexpr uint64_t BIT_ONE = 65536;
+static inline const uint32_t* fixed_cost_table()
+{
+    static uint32_t t[4097];
+    static bool init = false;
+    if (!init) {
+        for (int i = 1; i <= 4096; i++)
+            t[i] = (uint32_t)std::lround(-std::log2(i / 4096.0) * BIT_ONE);
+        t[0] = 12 * BIT_ONE;
+        init = true;
+    }
+    return t;
+}
+
 // Encode the concatenated parts of data. cost (optional) gets bits per byte.
-inline std::vector<uint8_t> encode(const uint8_t *data, const std::vector<Part> &parts, uint32_t tbits,
-                                   std::vector<float> *cost = nullptr)
+inline std::vector<uint8_t> encode(const uint8_t* data, const std::vector<Part>& parts,
+                                   uint32_t tbits, std::vector<float>* cost = nullptr)
 {
     uint32_t total = 0;
-    for (auto &p : parts) total += p.len;
+    for (auto& p : parts) total += p.len;
     Mem mem(mem_size(tbits, total));
     PkModel m;
     pk_init(&m, mem.p.get(), tbits);
     std::vector<uint8_t> out(total + total / 2 + 64);
     PkEnc e;
     pk_enc_init(&e, out.data(), (uint32_t)out.size());
-    const float *ct = cost_table();
+    const float* ct = cost_table();
     if (cost) cost->assign(total, 0.0f);
     uint32_t pos = 0;
     for (size_t k = 0; k < parts.size(); k++) {
@@ -121,11 +148,11 @@ inline std::vector<uint8_t> encode(const uint8_t *data, const std::vector<Part> 
     return out;
 }
 
-inline std::vector<uint8_t> decode(const uint8_t *comp, size_t clen, const std::vector<Part> &parts,
+inline std::vector<uint8_t> decode(const uint8_t* comp, size_t clen, const std::vector<Part>& parts,
                                    uint32_t tbits)
 {
     uint32_t total = 0;
-    for (auto &p : parts) total += p.len;
+    for (auto& p : parts) total += p.len;
     Mem mem(mem_size(tbits, total));
     PkModel m;
     pk_init(&m, mem.p.get(), tbits);
@@ -141,12 +168,13 @@ inline std::vector<uint8_t> decode(const uint8_t *comp, size_t clen, const std::
 // Cost in bits of data[start, start+len) coded alone with cfg (history before
 // start is visible to the contexts, the tables start empty).
 struct Evaluator {
-    const uint8_t *data;
+    const uint8_t* data;
     uint32_t start, len, tbits;
     Mem mem;
-    Evaluator(const uint8_t *d, uint32_t s, uint32_t l, uint32_t tb)
-        : data(d), start(s), len(l), tbits(tb), mem(mem_size(tb, s + l)) {}
-    double operator()(const PkCfg &c)
+    Evaluator(const uint8_t* d, uint32_t s, uint32_t l, uint32_t tb)
+        : data(d), start(s), len(l), tbits(tb), mem(mem_size(tb, s + l))
+    {}
+    uint64_t operator()(const PkCfg& c)
     {
         memset(mem.p.get(), 0, mem_size(tbits, start + len));
         PkModel m;
@@ -154,8 +182,8 @@ struct Evaluator {
         memcpy(m.buf, data, start);
         m.pos = start;
         pk_part(&m, &c, 0);
-        const float *ct = cost_table();
-        double bits = 0;
+        const uint32_t* ct = fixed_cost_table();
+        uint64_t bits = 0;
         for (uint32_t i = 0; i < len; i++) {
             int ch = data[start + i];
             for (int j = 7; j >= 0; j--) {
@@ -169,90 +197,136 @@ struct Evaluator {
     }
 };
 
-// Greedy search (Crinkler-style): add masks that help, drop masks that do not,
-// then coordinate descent on the parameters; stops at the time budget.
-inline PkCfg search(const uint8_t *data, uint32_t start, uint32_t len, PkCfg best, uint32_t tbits,
-                    double seconds, bool verbose, double *best_bits = nullptr)
+// Greedy search (Crinkler-style): coordinate descent on the parameters, drop masks
+// that do not help, toggle the x86 context, add masks that help; up to 3 rounds or
+// max_evals codings of the part. Deterministic: the same input and budget give the same
+// config on any machine at any load (no clock, integer costs, a fixed candidate order).
+inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg best, uint32_t tbits,
+                    int max_evals, bool verbose, uint64_t* best_bits = nullptr)
 {
-    using clk = std::chrono::steady_clock;
-    auto t0 = clk::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(clk::now() - t0).count(); };
+    auto t0 = std::chrono::steady_clock::now(); // for the verbose line only
     Evaluator ev(data, start, len, tbits);
-    double bc = ev(best);
+    uint64_t bc = ev(best);
     int evals = 1;
-    auto tryc = [&](const PkCfg &c) {
-        double v = ev(c);
+    auto spent = [&] { return evals >= max_evals; };
+    auto tryc = [&](const PkCfg& c) {
+        uint64_t v = ev(c);
         evals++;
-        if (v < bc - 0.5) {
+        if (v + BIT_ONE / 2 < bc) { // at least half a bit better: no flip-flop on noise
             bc = v;
             best = c;
             return true;
         }
         return false;
     };
-    double per_eval = elapsed();
-    if (seconds > 0 && len > 0) {
+    if (max_evals > 1 && len > 0) {
         // masks in an order that puts the likely useful ones first
         std::vector<uint8_t> cand;
-        static const uint8_t first[] = {0x01, 0x03, 0x07, 0x0F, 0x1F, 0x3F, 0x7F, 0xFF, 0x02, 0x04, 0x08,
-                                        0x05, 0x06, 0x0C, 0x0A, 0x09, 0x0B, 0x0D, 0x0E, 0x10, 0x11, 0x12,
-                                        0x18, 0x30, 0x88, 0x44, 0x22, 0x80, 0x40, 0x20, 0x00, 0x81, 0x83,
-                                        0x8F, 0xF0, 0xCC, 0x33, 0x55, 0xAA};
+        static const uint8_t FIRST_MASKS[] = {
+            0x01, 0x03, 0x07, 0x0F, 0x1F, 0x3F, 0x7F, 0xFF, 0x02, 0x04, 0x08, 0x05, 0x06,
+            0x0C, 0x0A, 0x09, 0x0B, 0x0D, 0x0E, 0x10, 0x11, 0x12, 0x18, 0x30, 0x88, 0x44,
+            0x22, 0x80, 0x40, 0x20, 0x00, 0x81, 0x83, 0x8F, 0xF0, 0xCC, 0x33, 0x55, 0xAA};
         bool seen[256] = {};
-        for (uint8_t x : first) { cand.push_back(x); seen[x] = true; }
+        for (uint8_t x : FIRST_MASKS) {
+            cand.push_back(x);
+            seen[x] = true;
+        }
         for (int i = 0; i < 256; i++) {
             int r = 0;
             for (int b = 0; b < 8; b++) r |= (i >> b & 1) << (7 - b);
-            if (!seen[r]) { cand.push_back((uint8_t)r); seen[r] = true; }
+            if (!seen[r]) {
+                cand.push_back((uint8_t)r);
+                seen[r] = true;
+            }
         }
         bool improved = true;
         for (int round = 0; improved && round < 3; round++) {
             improved = false;
             // parameters
-            static const uint8_t lims[] = {6, 10, 14, 20, 30, 45, 70, 127, 255};
-            static const uint8_t lrs[] = {3, 5, 8, 11, 14, 18, 24, 31, 40, 48};
-            static const uint8_t mixs[] = {0, 1, 2, 3, 4, 5};
-            static const uint8_t mms[] = {0, 4, 5, 6, 8, 12, 16};
-            for (uint8_t v : lims) { if (elapsed() > seconds) break; PkCfg c = best; c.limit = v; improved |= tryc(c); }
-            for (uint8_t v : lrs) { if (elapsed() > seconds) break; PkCfg c = best; c.lr = v; improved |= tryc(c); }
-            for (uint8_t v : mixs) { if (elapsed() > seconds) break; PkCfg c = best; c.mix[0] = v; improved |= tryc(c); }
-            for (uint8_t v : mixs) { if (elapsed() > seconds) break; PkCfg c = best; c.mix[1] = v; improved |= tryc(c); }
-            { PkCfg c = best; c.mix[1] = 0xFF; if (elapsed() < seconds) improved |= tryc(c); }
-            for (uint8_t v : mms) { if (elapsed() > seconds) break; PkCfg c = best; c.mml = v; improved |= tryc(c); }
-            // drop
-            for (int i = 0; i < best.n && elapsed() < seconds; i++) {
+            static const uint8_t LIMITS[] = {6, 10, 14, 20, 30, 45, 70, 127, 255};
+            static const uint8_t RATES[] = {3, 5, 8, 11, 14, 18, 24, 31, 40, 48};
+            static const uint8_t MIX_SELECTORS[] = {0, 1, 2, 3, 4, 5};
+            static const uint8_t MATCH_LENGTHS[] = {0, 4, 5, 6, 8, 12, 16};
+            for (uint8_t v : LIMITS) {
+                if (spent()) break;
                 PkCfg c = best;
-                for (int j = i; j + 1 < c.n; j++) c.mask[j] = c.mask[j + 1];
-                auto drop = [i](uint16_t m) { return (uint16_t)((m & ((1u << i) - 1)) | ((m >> (i + 1)) << i)); };
-                c.xmask = drop(c.xmask);
-                c.n--;
-                if (tryc(c)) { improved = true; i--; }
-            }
-            // models that see the x86 parser state
-            for (int i = 0; i < best.n && elapsed() < seconds; i++) {
-                PkCfg c = best;
-                c.xmask ^= (uint16_t)(1 << i);
+                c.limit = v;
                 improved |= tryc(c);
             }
-            // add / replace
-            for (uint8_t mk : cand) {
-                if (elapsed() > seconds) break;
-                bool have = false;
-                for (int i = 0; i < best.n; i++) have |= best.mask[i] == mk;
-                if (have) continue;
-                if (best.n < PK_MAXM) {
-                    PkCfg c = best;
-                    c.mask[c.n++] = mk;
-                    improved |= tryc(c);
+            for (uint8_t v : RATES) {
+                if (spent()) break;
+                PkCfg c = best;
+                c.lr = v;
+                improved |= tryc(c);
+            }
+            for (uint8_t v : MIX_SELECTORS) {
+                if (spent()) break;
+                PkCfg c = best;
+                c.mix[0] = v;
+                improved |= tryc(c);
+            }
+            for (uint8_t v : MIX_SELECTORS) {
+                if (spent()) break;
+                PkCfg c = best;
+                c.mix[1] = v;
+                improved |= tryc(c);
+            }
+            {
+                PkCfg c = best;
+                c.mix[1] = 0xFF;
+                if (!spent()) improved |= tryc(c);
+            }
+            for (uint8_t v : MATCH_LENGTHS) {
+                if (spent()) break;
+                PkCfg c = best;
+                c.mml = v;
+                improved |= tryc(c);
+            }
+            // drop
+            for (int i = 0; i < best.n && !spent(); i++) {
+                PkCfg c = best;
+                for (int j = i; j + 1 < c.n; j++) {
+                    c.mask[j] = c.mask[j + 1];
+                    c.sel[j] = c.sel[j + 1];
+                }
+                c.n--;
+                if (tryc(c)) {
+                    improved = true;
+                    i--;
                 }
             }
+            // structural values in or out of each model's context
+            for (int i = 0; i < best.n && !spent(); i++)
+                for (int k = 0; k < 8 && !spent(); k++) {
+                    PkCfg c = best;
+                    c.sel[i] ^= (uint8_t)(1 << k);
+                    improved |= tryc(c);
+                }
+            // add: byte masks alone, then structural values with no byte or the last one
+            auto add = [&](uint8_t mk, uint8_t sl) {
+                for (int i = 0; i < best.n; i++)
+                    if (best.mask[i] == mk && best.sel[i] == sl) return;
+                if (best.n >= PK_MAXM) return;
+                PkCfg c = best;
+                c.mask[c.n] = mk;
+                c.sel[c.n] = sl;
+                c.n++;
+                improved |= tryc(c);
+            };
+            for (uint8_t mk : cand) {
+                if (spent()) break;
+                add(mk, 0);
+            }
+            for (int sl = 1; sl < 256 && !spent(); sl++) add(0x00, (uint8_t)sl);
+            for (int sl = 1; sl < 256 && !spent(); sl++) add(0x01, (uint8_t)sl);
         }
     }
     if (verbose)
-        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs (%.3fs each): %.0f bytes\n", len, evals,
-                elapsed(), per_eval, bc / 8);
+        fprintf(stderr, "  search: %u bytes, %d evals in %.1fs: %.0f bytes\n", len, evals,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                (double)bc / BIT_ONE / 8);
     if (best_bits) *best_bits = bc;
     return best;
 }
 
-}  // namespace pk
+} // namespace pk

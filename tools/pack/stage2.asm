@@ -7,8 +7,8 @@
 ; and verifies with it, and the tests run this file under Wine on packed
 ; corpora and compare the results with the originals, so any divergence from
 ; model.h shows up as a failing test.  Tables are not duplicated: pack copies
-; pk_op1, pk_op2 and the squash knots (pk_squash((k-16)*128)) from model.h
-; into the parameter block below.  Only isz[] and the 0F field table of
+; PK_OP1, PK_OP2 and the squash knots (pk_squash((k-16)*128)) from model.h
+; into the parameter block below.  Only IMM_SIZE[] and the 0F field table of
 ; pk_x86_parse are repeated here (12 bytes).
 ;
 ; Called by stage 1 (which restores every register afterwards); returns the
@@ -17,8 +17,17 @@
 ; segments out, undo the x86 filter, fill the IATs from the name list, set the
 ; original section protections.
 ;
-; Model state lives at the start of the zeroed model memory (p_mem; pack
-; reserves PK_MODEL_RESERVE bytes there), addressed from ebp = p_mem + 128.
+; The model memory (p_mem bytes: counters, match table, mixers, stretch table,
+; history) comes from VirtualAlloc and goes back with VirtualFree before stage 2
+; returns: the intro does not keep the packer's ~33 MB. The state block lives in
+; the PK_MODEL_RESERVE zeroed bytes of .bss in front of this code (stage 1
+; decodes stage 2 to .bss + PK_MODEL_RESERVE), addressed from ebp = block + 128.
+;
+; Every call that can fail for a reason outside the exe is checked: VirtualAlloc,
+; VirtualProtect, and LoadLibraryA / GetProcAddress for the intro's imports. On
+; failure `fail` shows a message box whose text is the name of what failed (the
+; DLL, the function, or for an import by ordinal its DLL) and exits with code 1.
+; The kernel32 functions stage 2 resolves for itself exist in every kernel32.
 BITS 32
 
 %assign _o -128
@@ -32,12 +41,12 @@ VAR S_w, 4          ; mixer weights
 VAR S_st, 4         ; stretch table
 VAR S_buf, 4        ; history
 VAR S_sh, 4         ; 32 - tbits
+VAR S_mem, 4        ; the model memory (VirtualAlloc)
 VAR S_salt, 4
 VAR S_pos, 4
 VAR S_c0, 4
 VAR S_c1, 4
 VAR S_bits, 4
-VAR S_xs, 4
 VAR S_xop, 4
 VAR S_nin, 4
 VAR S_nm, 4         ; number of mixers, 1 or 2
@@ -57,9 +66,12 @@ VAR S_par, 4        ; p_blob
 VAR S_gpa, 4
 VAR S_lla, 4
 VAR S_vp, 4
+VAR S_vf, 4
+VAR S_k32, 4
+VAR S_dll, 4        ; the DLL being imported (named by a failed ordinal)
 VAR S_old, 4
 VAR S_n, 4          ; context models of the part
-VAR S_mask, 4       ; -> its masks
+VAR S_mask, 4       ; -> its { mask, sel } pairs
 VAR S_y, 4
 VAR S_pr, 4         ; protection table
 VAR S_xk, 1
@@ -72,22 +84,27 @@ VAR S_lr, 1
 VAR S_mix0, 1
 VAR S_mix1, 1
 VAR S_mml, 1
-VAR S_xmask, 2
-VAR A_x, 4 * 18     ; x[]: the model inputs
+VAR S_xv, 4 * 8     ; pk_byte_ctx's structural values; 0, 1, 2, 4, 5 are parser state
+%define S_xs     S_xv          ; x86 state: kind << 12 | bytes left << 9 | opcode
+%define S_xprev  S_xv + 4      ; the previous instruction's opcode
+%define S_xmodrm S_xv + 8      ; this instruction's ModRM | 0x100, or 0
+%define S_word   S_xv + 16     ; hash of the [A-Za-z0-9_] run before
+%define S_xprev2 S_xv + 20     ; the opcode before the previous one
 %if _o > 128
 %error state block too big for disp8
 %endif
 %define A_h   128   ; h[16]
 %define A_idx 192   ; idx[16]
 %define A_msm 256   ; msm[64] (u16)
-%define A_rt  384   ; rt[256] (u16); ends at 896 + 128 < PK_MODEL_RESERVE
+%define A_rt  384   ; rt[256] (u16)
+%define A_x   896   ; x[34]: the model inputs; ends at 1032 + 128 < PK_MODEL_RESERVE
+%define NIN   34    ; PK_NIN
 
 start:
     call .b
 .b: pop edi
     add edi, p_blob - .b
-    mov ebp, [edi + 4]
-    sub ebp, -128
+    lea ebp, [edi - (p_blob - start) - 2048 + 128] ; the state block in front of this code
     mov [ebp + S_par], edi
     mov ebx, [edi + 8]              ; stage 1's parameter block
     mov ecx, [ebx + 20]             ; its IAT: GetModuleHandleA, GetProcAddress
@@ -97,16 +114,35 @@ start:
     push eax
     call [ecx]
     xchg eax, esi                   ; kernel32
+    mov [ebp + S_k32], esi
     lea eax, [edi + s_lla - p_blob]
     push eax
     push esi
     call [ebp + S_gpa]
     mov [ebp + S_lla], eax
+    lea eax, [edi + s_vf - p_blob]
+    push eax
+    push esi
+    call [ebp + S_gpa]
+    mov [ebp + S_vf], eax
     add ebx, 28 + 13                ; "VirtualProtect"
     push ebx
     push esi
     call [ebp + S_gpa]
     mov [ebp + S_vp], eax
+    lea eax, [edi + s_va - p_blob]
+    push eax
+    push esi
+    call [ebp + S_gpa]
+    push 4                          ; PAGE_READWRITE
+    push 0x3000                     ; MEM_COMMIT | MEM_RESERVE
+    push dword [edi + 4]            ; the model memory's size
+    push 0
+    call eax                        ; VirtualAlloc
+    mov [ebp + S_mem], eax
+    lea ecx, [edi + s_va - p_blob]
+    test eax, eax
+    jz fail                         ; no memory
     lea esi, [edi + p_meta - p_blob]
     mov [ebp + S_hdr], esi
     lea eax, [ebp + S_old]
@@ -115,9 +151,11 @@ start:
     push dword [esi + 8]
     push dword [esi + 4]
     call [ebp + S_vp]
+    test eax, eax
+    jz vpfail
 
     ; ---- pk_init
-    lea edi, [ebp + 2048 - 128]     ; arena = mem + PK_MODEL_RESERVE
+    mov edi, [ebp + S_mem]          ; arena
     mov [ebp + S_ht], edi
     mov ecx, [esi + 12]             ; tbits
     mov al, 32
@@ -130,7 +168,7 @@ start:
     mov [ebp + S_mt], edi
     add edi, 4 << 18
     mov [ebp + S_w], edi
-    add edi, 2 * 256 * 18 * 4
+    add edi, 2 * 256 * NIN * 4
     mov [ebp + S_st], edi
     lea eax, [edi + 8192 + 8]
     mov [ebp + S_buf], eax
@@ -193,13 +231,11 @@ start:
     mov [ebp + S_n], ecx
     lea esi, [edi + 5]
     mov [ebp + S_mask], esi
-    add esi, ecx
-    inc ecx
-    inc ecx
+    lea esi, [esi + ecx * 2]
+    lea ecx, [ecx * 2 + 2]
     mov [ebp + S_nin], ecx
     lea edi, [ebp + S_limit]
     movsd
-    movsw
     movsb
     push esi                        ; next part
     ; pk_part
@@ -211,10 +247,23 @@ start:
     imul eax, ebx, 0x51ED27
     add eax, 0x1234567
     mov [ebp + S_salt], eax
-    mov edi, [ebp + S_w]
-    mov ecx, 2 * 256 * 18
+    mov edi, [ebp + S_w]            ; each weight set: n + 2 x 22000, then zeros
+    mov edx, 2 * 256                ; sets
+.wi:
+    mov ecx, [ebp + S_n]
+    push ecx
+    inc ecx
+    inc ecx
     mov eax, 22000
     rep stosd
+    pop eax
+    push NIN - 2
+    pop ecx
+    sub ecx, eax
+    xor eax, eax
+    rep stosd
+    dec edx
+    jnz .wi
     and dword [ebp + S_mlen], 0
     call byte_ctx
 
@@ -237,10 +286,24 @@ start:
     shr eax, cl
     mov [ebp + A_idx + ebx * 4], eax
     mov eax, [esi + eax * 4]
+    mov edx, eax
     shr eax, 20
     xor ah, 8                       ; ^ 2048
     movsx eax, word [edi + eax * 2]
     mov [ebp + A_x + ebx * 4], eax
+    and edx, 1023                   ; newness: 256 >> min(count, 8)
+    push ecx
+    mov ecx, edx
+    cmp ecx, 8
+    jbe .pn
+    mov cl, 8
+.pn:
+    mov eax, 256
+    shr eax, cl
+    pop ecx
+    mov edx, [ebp + S_n]
+    add edx, ebx
+    mov [ebp + A_x + 8 + edx * 4], eax
     inc ebx
     jmp .pi
 .pm:                                ; match model
@@ -291,7 +354,7 @@ start:
     mov edx, ebx
     shl edx, 8
     add eax, edx
-    imul eax, eax, 18 * 4
+    imul eax, eax, NIN * 4
     mov [ebp + S_ws + ebx * 4], eax
     mov esi, [ebp + S_w]
     add esi, eax
@@ -464,6 +527,25 @@ start:
     push eax
     call x86parse
     pop eax
+    mov edx, eax                    ; the word hash: [A-Za-z0-9_] continue it, others end it
+    or dl, 32
+    sub dl, 'a'
+    cmp dl, 26
+    jb .wa
+    mov dl, al
+    sub dl, '0'
+    cmp dl, 10
+    jb .wa
+    cmp al, '_'
+    je .wa
+    and dword [ebp + S_word], 0
+    jmp .wd
+.wa:
+    mov edx, [ebp + S_word]
+    lea edx, [edx + eax + 1]
+    imul edx, edx, 0x6F4F2A35
+    mov [ebp + S_word], edx
+.wd:
     mov [ebp + S_c1], eax
     mov dword [ebp + S_c0], 1
     and dword [ebp + S_bits], 0
@@ -568,8 +650,12 @@ start:
     test eax, eax
     jz .impd
     xchg eax, edi                   ; slot
+    mov [ebp + S_dll], esi
     push esi
     call [ebp + S_lla]
+    mov ecx, esi
+    test eax, eax
+    jz fail                         ; no such DLL
     xchg eax, ebx                   ; dll
 .skz:
     lodsb
@@ -591,11 +677,20 @@ start:
     cmp byte [esi - 1], 0
     jne .sk2
 .gp:
+    push eax                        ; the name (or ordinal), for a failure
     push eax
     push ebx
     call [ebp + S_gpa]
+    pop ecx
+    test eax, eax
+    jz .gpf
     stosd
     jmp .nm
+.gpf:
+    cmp ecx, 0x10000
+    jae fail                        ; no such function
+    mov ecx, [ebp + S_dll]          ; by ordinal: name its DLL
+    jmp fail
 .nmd:
     inc esi
     jmp .imp
@@ -613,12 +708,49 @@ start:
     push dword [ebx + 4]
     push dword [ebx]
     call [ebp + S_vp]
+    test eax, eax
+    jz vpfail
     add ebx, 12
     dec edi
     jmp .pr
 .prd:
-    mov eax, [esi]                  ; original entry point
+    mov esi, [esi]                  ; original entry point (VirtualFree keeps esi)
+    push 0x8000                     ; MEM_RELEASE
+    push 0
+    push dword [ebp + S_mem]
+    call [ebp + S_vf]               ; the model memory is gone
+    xchg eax, esi
     ret
+
+; VirtualProtect failed: name it
+vpfail:
+    mov ecx, [ebp + S_par]
+    mov ecx, [ecx + 8]
+    add ecx, 28 + 13                ; stage 1's "VirtualProtect"
+; A message box with the name at ecx as its text (caption NULL: "Error"), then
+; ExitProcess(1).
+fail:
+    push ecx
+    mov ebx, [ebp + S_par]
+    lea eax, [ebx + s_u32 - p_blob]
+    push eax
+    call [ebp + S_lla]              ; LoadLibraryA("user32")
+    lea ecx, [ebx + s_mb - p_blob]
+    push ecx
+    push eax
+    call [ebp + S_gpa]              ; MessageBoxA
+    pop ecx
+    push 0x10                       ; MB_ICONERROR
+    push 0
+    push ecx
+    push 0
+    call eax
+    lea ecx, [ebx + s_ep - p_blob]
+    push ecx
+    push dword [ebp + S_k32]
+    call [ebp + S_gpa]              ; ExitProcess
+    push 1
+    call eax
 
 ; pk_squash(eax) for eax in -2047..2047 (every caller's range: model.h's
 ; clamps are never reached); clobbers edx
@@ -704,31 +836,42 @@ mixctx:
 
 ; pk_byte_ctx; clobbers all but ebp
 byte_ctx:
+    mov eax, [ebp + S_pos]          ; the computed structural values: 3, 6, 7
+    and eax, 3
+    mov [ebp + S_xv + 12], eax
+    mov eax, [ebp + S_xs]
+    mov edx, eax
+    shr eax, 9
+    mov [ebp + S_xv + 24], eax
+    and edx, 0x1FF
+    mov [ebp + S_xv + 28], edx
     xor ecx, ecx
 .bc:
     cmp ecx, [ebp + S_n]
     jae .ret
     mov esi, [ebp + S_mask]
-    movzx edx, byte [esi + ecx]
+    movzx edx, word [esi + ecx * 2] ; mask | sel << 8
     mov eax, [ebp + S_salt]
     add eax, ecx
     imul eax, eax, 0x9E3779B1
     add eax, edx
-    movzx ebx, word [ebp + S_xmask]
-    bt ebx, ecx
-    jnc .nx
-    imul ebx, [ebp + S_xs], 0x7F4A7C15
-    lea eax, [eax + ebx + 2]
-.nx:
     mov esi, [ebp + S_buf]
     add esi, [ebp + S_pos]
+    lea ebx, [ebp + S_xv]
     push ecx
     mov edi, 1                      ; 1 + (k << 8)
 .hk:
     dec esi
+    cmp edi, 8 << 8
+    jb .hb
+    mov ecx, [ebx]                  ; k >= 8: structural value k - 8
+    add ebx, 4
+    jmp .hm
+.hb:
+    movzx ecx, byte [esi]           ; k < 8: the byte at distance k + 1
+.hm:
     shr edx, 1
     jnc .hn
-    movzx ecx, byte [esi]
     add eax, ecx
     add eax, edi
     imul eax, eax, 0x2F0B4C27
@@ -782,7 +925,12 @@ x86parse:
     jne .out
     mov byte [ebp + S_xo16], 1
     jmp .out
-.k0p:
+.k0p:                               ; an instruction starts: shift the opcode history
+    mov esi, [ebp + S_xprev]
+    mov [ebp + S_xprev2], esi
+    mov esi, [ebp + S_xop]
+    mov [ebp + S_xprev], esi
+    and dword [ebp + S_xmodrm], 0
     cmp dl, 15
     jne .k0q
     mov al, 1                       ; 0F escape
@@ -831,6 +979,8 @@ x86parse:
     mov al, 2
     jmp .n1
 .k2:                                ; ModRM
+    mov [ebp + S_xmodrm], ecx
+    inc byte [ebp + S_xmodrm + 1]   ; | 0x100
     mov edx, ecx
     shr edx, 6
     mov [ebp + S_xmod], dl
@@ -961,16 +1111,21 @@ x86inv:
     popad
     ret
 
-isz:    db 0, 1, 2, 4, 3, 6, 4, 0   ; pk_x86_parse: isz[]
+isz:    db 0, 1, 2, 4, 3, 6, 4, 0   ; pk_x86_parse: IMM_SIZE[]
 f2tab:  db 0, 8, 9, 3               ; pk_x86_parse: "\0\10\11\3"
 s_lla:  db "LoadLibraryA", 0
+s_va:   db "VirtualAlloc", 0
+s_vf:   db "VirtualFree", 0
+s_u32:  db "user32", 0              ; LoadLibraryA adds the .dll
+s_mb:   db "MessageBoxA", 0
+s_ep:   db "ExitProcess", 0
     align 4, db 0
 magic:  dd 0x54534B50               ; 'PKST': pack finds the block by this
 p_blob: dd 0                        ; metadata + compressed stream
-p_mem:  dd 0                        ; zeroed model memory
+p_mem:  dd 0                        ; bytes of model memory to allocate
 p_s1:   dd 0                        ; stage 1's parameter block (p_comp)
-p_op1:  times 128 db 0              ; pack copies model.h's pk_op1 here
-p_op2:  times 64 db 0               ; ... pk_op2
+p_op1:  times 128 db 0              ; pack copies model.h's PK_OP1 here
+p_op2:  times 64 db 0               ; ... PK_OP2
 p_sq:   times 33 dw 0               ; ... pk_squash((k - 16) * 128), k = 0..32
 p_meta:                             ; pack appends the metadata: oep base size tbits
                                     ; origbase N nparts nseg nprot clen, { len cfg }*
