@@ -114,6 +114,14 @@ function(intro_variant)
             -Wl,-Map,${INTRO_OUTPUT_DIR}/${V_NAME}.map)
         target_link_libraries(${V_NAME} PRIVATE kernel32 user32 gdi32 opengl32)
         set_target_properties(${V_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${INTRO_OUTPUT_DIR})
+        if(NOT V_ORDINARY)
+            # ld writes a relocation table for any image with exports (the hybrid-GPU DWORDs of
+            # src/platform/win32/main.cpp), --disable-reloc-section notwithstanding. The image
+            # has a fixed base and needs none: the table goes (the packer would drop it too).
+            add_custom_command(TARGET ${V_NAME} POST_BUILD
+                COMMAND ${CMAKE_OBJCOPY} -R .reloc $<TARGET_FILE:${V_NAME}>
+                VERBATIM)
+        endif()
     elseif(V_KIND STREQUAL "library")
         add_library(${V_NAME} STATIC ${sources})
         target_include_directories(${V_NAME} PUBLIC ${CMAKE_SOURCE_DIR}/src

@@ -7,6 +7,8 @@ import sys
 
 import pefile
 
+from gpu_exports import GPU_EXPORTS, gpu_exports
+
 LIMIT = 65536
 failures = 0
 
@@ -26,6 +28,9 @@ for index, exe in enumerate(sys.argv[1:]):
     warnings = pe.get_warnings()
     check(not warnings, f"{exe}: pefile warnings: {warnings or 'none'}")
     check(pe.FILE_HEADER.Machine == 0x14C and pe.OPTIONAL_HEADER.Magic == 0x10B, f"{exe}: PE32 i386")
+    exports = gpu_exports(pe)
+    check(exports == {name: 1 for name in GPU_EXPORTS},
+          f"{exe}: exports {', '.join(GPU_EXPORTS)} = 1 (hybrid-GPU laptops pick the discrete GPU): {exports}")
     dlls = sorted(d.dll.decode().lower() for d in getattr(pe, "DIRECTORY_ENTRY_IMPORT", []))
     check(dlls == ["kernel32.dll"], f"{exe}: imports from kernel32 only: {dlls}")
     check(pe.OPTIONAL_HEADER.SizeOfHeaders <= pe.OPTIONAL_HEADER.AddressOfEntryPoint,

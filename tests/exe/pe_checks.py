@@ -8,6 +8,8 @@ import sys
 
 import pefile
 
+from gpu_exports import GPU_EXPORTS, gpu_exports
+
 ALLOWED = {"kernel32.dll", "user32.dll", "gdi32.dll", "opengl32.dll"}
 failures = 0
 
@@ -24,6 +26,9 @@ for exe in sys.argv[1:]:
     check(dlls and dlls <= ALLOWED, f"{exe}: imports only from {sorted(ALLOWED)}: {sorted(dlls)}")
     pe = pefile.PE(exe)
     check(pe.FILE_HEADER.Machine == 0x14C and pe.OPTIONAL_HEADER.Magic == 0x10B, f"{exe}: PE32 i386")
+    exports = gpu_exports(pe)
+    check(exports == {name: 1 for name in GPU_EXPORTS},
+          f"{exe}: exports {', '.join(GPU_EXPORTS)} = 1 (hybrid-GPU laptops pick the discrete GPU): {exports}")
     check(pe.OPTIONAL_HEADER.Subsystem == 2, f"{exe}: Windows GUI subsystem")
     names = {s.Name.rstrip(b"\0").decode() for s in pe.sections}
     check(not names & {".ctors", ".init_array", ".CRT", ".tls", ".reloc"},

@@ -80,15 +80,12 @@ def expect_exit(proc, code, timeout, what):
         sys.exit(f"FAIL: {what}: exit code {got}, want {code}")
 
 
-def shows_the_scene_and_escape_quits(env, build, exe, out):
-    runner = os.path.join(build, "intro-headless")
-    proc = start(env, exe, "/w")
-    window = wait_window(env, proc)[0]
-    # The first seconds show the loading bar on black; precalc time under Wine varies with the
-    # machine's load, so look every second from SHOT_AFTER on until the scene shows (or time out).
-    shot = os.path.join(out, "shot.png")
+def wait_scene(env, proc, window, shot, first_look=SHOT_AFTER):
+    """The first seconds show the loading bar on black; precalc time under Wine varies with the
+    machine's load, so look every second from `first_look` on until the scene shows (or time
+    out). Returns the screenshot as an array and its mean colour."""
     t_window = time.time()
-    time.sleep(SHOT_AFTER)
+    time.sleep(first_look)
     while True:
         subprocess.run(["import", "-window", window, shot], env=env, check=True)
         image = np.asarray(Image.open(shot).convert("RGB"), dtype=np.float64)
@@ -102,6 +99,15 @@ def shows_the_scene_and_escape_quits(env, build, exe, out):
     if mean.max() < BLACK:
         proc.kill()
         sys.exit(f"FAIL: the window is still black (or only the loading bar) after {SHOT_DEADLINE} s")
+    return image, mean
+
+
+def shows_the_scene_and_escape_quits(env, build, exe, out):
+    runner = os.path.join(build, "intro-headless")
+    proc = start(env, exe, "/w")
+    window = wait_window(env, proc)[0]
+    image, mean = wait_scene(env, proc, window, os.path.join(out, "shot.png"))
+    h, w = image.shape[:2]
     # Escape quits with exit code 0 (right after the screenshot: the intro must still run).
     subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
     subprocess.run(["xdotool", "key", "Escape"], env=env, check=True)
@@ -132,7 +138,9 @@ def alt_f4_quits_and_vsync_was_asked(env, exe):
     proc = subprocess.Popen(["wine", exe, "/w"], env=dict(env, WINEDEBUG="+wgl"),
                             stdout=subprocess.DEVNULL, stderr=log, text=True)
     window = wait_window(env, proc)[0]
-    time.sleep(2)
+    # Playing: the main loop pumps messages every frame. (In precalc they are pumped between
+    # stages and texture layers, which on a loaded 2-core machine under Wine can be seconds.)
+    wait_scene(env, proc, window, tempfile.mktemp(suffix=".png"), first_look=1)
     subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
     subprocess.run(["xdotool", "key", "alt+F4"], env=env, check=True)
     expect_exit(proc, 0, 3, "Alt-F4")
@@ -147,15 +155,25 @@ def closing_the_window_quits(env, exe):
     from Xlib import X, display, protocol
     proc = start(env, exe, "/w")
     window = wait_window(env, proc)[0]
-    time.sleep(2)
+    wait_scene(env, proc, window, tempfile.mktemp(suffix=".png"), first_look=1)
     d = display.Display(env["DISPLAY"])
-    w = d.create_resource_object("window", int(window))
     protocols, delete = d.intern_atom("WM_PROTOCOLS"), d.intern_atom("WM_DELETE_WINDOW")
-    event = protocol.event.ClientMessage(window=w, client_type=protocols,
-                                         data=(32, [delete, X.CurrentTime, 0, 0, 0]))
-    w.send_event(event, event_mask=X.NoEventMask)
+    # Wine may map more than one X window named "intro" (the top level and its client area):
+    # the close request goes to the one that takes WM_DELETE_WINDOW, as a window manager's would.
+    sent = 0
+    for window_id in windows(env):
+        w = d.create_resource_object("window", int(window_id))
+        if delete not in (w.get_wm_protocols() or []):
+            continue
+        event = protocol.event.ClientMessage(window=w, client_type=protocols,
+                                             data=(32, [delete, X.CurrentTime, 0, 0, 0]))
+        w.send_event(event, event_mask=X.NoEventMask)
+        sent += 1
     d.flush()
     d.close()
+    if not sent:
+        proc.kill()
+        sys.exit("FAIL: no window of the exe takes WM_DELETE_WINDOW")
     expect_exit(proc, 0, 3, "closing the window (WM_DELETE_WINDOW)")
 
 

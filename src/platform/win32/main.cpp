@@ -15,6 +15,15 @@
 #define WGL_CONTEXT_CORE_PROFILE_BIT_ARB 0x0001
 typedef HGLRC(WINAPI* CreateContextAttribsFn)(HDC, HGLRC, const int*);
 
+// Hybrid-GPU laptops: the NVIDIA and AMD drivers look for these exports in the process's exe
+// and, finding them non-zero, run it on the discrete GPU instead of the integrated one
+// (NVIDIA's "Optimus rendering policies", AMD's PowerXpress). The packer carries them into the
+// packed exe's export directory with their values (tools/pack/README.md, "Exports").
+extern "C" {
+__declspec(dllexport) DWORD NvOptimusEnablement = 1;
+__declspec(dllexport) DWORD AmdPowerXpressRequestHighPerformance = 1;
+}
+
 static HMODULE opengl32;
 static HWND window;
 static HDC dc;
