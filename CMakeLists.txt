@@ -76,6 +76,17 @@ function(intro_shader_header dir minified)
         COMMENT "Embedding shaders (${dir})")
 endfunction()
 
+# Generates ${dir}/story_data.h from the story's text (tools/storyc): the keyframes, the
+# direction's events, the beats, the walk and the credits. Like the shaders, build tree only.
+function(intro_story_header dir)
+    set(story ${CMAKE_SOURCE_DIR}/src/animation/story.txt)
+    add_custom_command(OUTPUT ${dir}/story_data.h
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+        COMMAND ${PYTHON3} ${CMAKE_SOURCE_DIR}/tools/storyc ${story} -o ${dir}/story_data.h
+        DEPENDS ${story} ${CMAKE_SOURCE_DIR}/tools/storyc ${CMAKE_SOURCE_DIR}/tools/lib/story_text.py
+        COMMENT "Compiling the story (${dir})")
+endfunction()
+
 # intro_variant(NAME target KIND win32-exe|library SHADERS minified|readable [ORDINARY]
 #               [SWITCHES ...])
 # The one way a build of the intro is made: the core (plus the test scenes where
@@ -93,7 +104,8 @@ function(intro_variant)
     else()
         message(FATAL_ERROR "intro_variant(${V_NAME}): SHADERS must be minified or readable")
     endif()
-    set(sources ${CORE_SOURCES} ${gen}/shaders.h)
+    intro_story_header(${gen})
+    set(sources ${CORE_SOURCES} ${gen}/shaders.h ${gen}/story_data.h)
     if("INTRO_EXTRA_SCENES=1" IN_LIST V_SWITCHES)
         list(APPEND sources ${EXTRA_SCENE_SOURCES})
     endif()

@@ -29,41 +29,65 @@ float animation_curve(const float* t, const float* v, float time)
            (u3 - u2) * m2;
 }
 
-void animation_sample(const Animation& animation, float time, JointPose* pose)
+// Segment of `time` in a sorted array of `n` >= 2 times: times[lo] <= time < times[lo + 1]
+// (`before`: times[lo] < time <= times[lo + 1]), clamped to [0, n - 2].
+static_assert(sizeof(JointKey) == 6 * sizeof(float), "a JointKey is six floats: its channels");
+static_assert(sizeof(Keyframe) % sizeof(float) == 0, "keyframe times are a float stride apart");
+
+static int find_segment(const float* times, int stride, int n, float time, bool before)
 {
-    const Keyframe* keys = animation.keyframes;
-    int n = animation.keyframe_count;
-    if (time <= keys[0].time || n == 1) {
-        memcpy(pose, keys[0].pose, sizeof keys[0].pose);
-        return;
-    }
-    if (time >= keys[n - 1].time) {
-        memcpy(pose, keys[n - 1].pose, sizeof keys[0].pose);
-        return;
-    }
-    // Binary search for the segment: keys[i].time <= time < keys[i + 1].time.
     int lo = 0, hi = n - 1;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
-        if (keys[mid].time <= time)
+        float t = times[mid * stride];
+        if (before ? t < time : t <= time)
             lo = mid;
         else
             hi = mid;
     }
-    const Keyframe* k[4] = {&keys[lo > 0 ? lo - 1 : 0], &keys[lo], &keys[lo + 1],
-                            &keys[lo + 2 < n ? lo + 2 : n - 1]};
-    float t[4] = {k[0]->time, k[1]->time, k[2]->time, k[3]->time};
-    float u = (time - t[1]) / (t[2] - t[1]);
-    for (int j = 0; j < JOINT_COUNT; ++j) {
-        for (int c = 0; c < 3; ++c) {
-            float v[4] = {k[0]->pose[j].position[c], k[1]->pose[j].position[c],
-                          k[2]->pose[j].position[c], k[3]->pose[j].position[c]};
-            pose[j].position[c] = animation_curve(t, v, time);
-        }
-        // glm::slerp takes the shorter arc (it negates one end when the dot product is < 0).
-        pose[j].rotation =
-            glm::normalize(glm::slerp(k[1]->pose[j].rotation, k[2]->pose[j].rotation, u));
+    return lo;
+}
+
+// Neighbours of segment lo: a cut (two equal times) ends the neighbourhood on its side.
+static void neighbours(int lo, int n, const float* times, int stride, int* k)
+{
+    k[1] = lo, k[2] = lo + 1;
+    k[0] = lo > 0 && times[(lo - 1) * stride] < times[lo * stride] ? lo - 1 : lo;
+    k[3] = lo + 2 < n && times[(lo + 2) * stride] > times[(lo + 1) * stride] ? lo + 2 : lo + 1;
+}
+
+void animation_sample_keys(const Animation& animation, float time, JointKey* out)
+{
+    const Keyframe* keys = animation.keyframes;
+    int n = animation.keyframe_count;
+    if (time <= keys[0].time || n == 1) {
+        memcpy(out, keys[0].pose, sizeof keys[0].pose);
+        return;
     }
+    if (time >= keys[n - 1].time) {
+        memcpy(out, keys[n - 1].pose, sizeof keys[0].pose);
+        return;
+    }
+    const int stride = sizeof(Keyframe) / sizeof(float);
+    int k[4];
+    neighbours(find_segment(&keys[0].time, stride, n, time, false), n, &keys[0].time, stride, k);
+    float t[4];
+    for (int i = 0; i < 4; ++i) t[i] = keys[k[i]].time;
+    for (int j = 0; j < JOINT_COUNT; ++j)
+        for (int c = 0; c < 2 * 3; ++c) {
+            float v[4];
+            for (int i = 0; i < 4; ++i) v[i] = (&keys[k[i]].pose[j].position.x)[c];
+            (&out[j].position.x)[c] = animation_curve(t, v, time);
+        }
+}
+
+JointPose joint_pose(const JointKey& key) { return {key.position, euler_yxz(key.angles)}; }
+
+void animation_sample(const Animation& animation, float time, JointPose* pose)
+{
+    JointKey keys[JOINT_COUNT];
+    animation_sample_keys(animation, time, keys);
+    for (int j = 0; j < JOINT_COUNT; ++j) pose[j] = joint_pose(keys[j]);
 }
 
 // ---- the skeleton ------------------------------------------------------------------------------
@@ -141,6 +165,15 @@ glm::quat euler_yxz(glm::vec3 a)
            glm::angleAxis(a.z, glm::vec3(0, 0, 1));
 }
 
+glm::vec3 euler_yxz_angles(const glm::mat3& m)
+{
+    // R = Ry Rx Rz: column 2 is (sin y cos x, -sin x, cos y cos x); row 1 is
+    // (cos x sin z, cos x cos z, -sin x).
+    float s = -m[2][1];
+    s = s > 1 ? 1 : (s < -1 ? -1 : s);
+    return glm::vec3(asinf(s), atan2f(m[2][0], m[2][2]), atan2f(m[0][1], m[1][1]));
+}
+
 static int popcount6(int mask)
 {
     int n = 0;
@@ -148,46 +181,81 @@ static int popcount6(int mask)
     return n;
 }
 
-int animation_count_keys(const signed char* stream, int bytes)
+int animation_decode(const signed char* stream, int bytes, const JointKey* start,
+                     AnimationTracks& tracks)
 {
-    int count = 0;
-    for (int i = 0; i < bytes; ++count) {
+    // Pass 1: count keyframes (every track has at most that many points) and cuts.
+    int keys = 0, cuts = 0;
+    for (int i = 0; i < bytes; ++keys) {
         int entries = (unsigned char)stream[i + 1];
+        cuts += entries >> 7;
         i += 2;
-        for (int e = 0; e < entries; ++e) i += 2 + popcount6((unsigned char)stream[i + 1]);
+        for (int e = 0; e < (entries & 0x7F); ++e) i += 2 + popcount6((unsigned char)stream[i + 1]);
     }
-    return count;
-}
-
-int animation_decode(const signed char* stream, int count, const JointPose* start, Keyframe* out)
-{
+    memset(&tracks, 0, sizeof tracks);
+    tracks.cut_times = new float[cuts + 1];
+    for (int j = 0; j < JOINT_COUNT; ++j)
+        for (int c = 0; c < ANIM_CHANNELS; ++c) {
+            tracks.channel[j][c].times = new float[2 * keys]; // a cut adds two points
+            tracks.channel[j][c].values = new float[2 * keys];
+        }
+    // Pass 2: each set component adds a point to its track; angles unwrapped to the nearest
+    // turn from the track's previous point. A cut adds the value held up to it (the track's
+    // last, or the start pose's) and the value it jumps to, both at its instant.
     const signed char* s = stream;
-    glm::vec3 position[JOINT_COUNT], angles[JOINT_COUNT];
-    for (int j = 0; j < JOINT_COUNT; ++j) {
-        position[j] = start[j].position;
-        angles[j] = glm::vec3(0);
-    }
     float time = 0;
-    for (int k = 0; k < count; ++k) {
+    for (int k = 0; k < keys; ++k) {
         time += (unsigned char)*s++ * ANIM_TIME_UNIT;
         int entries = (unsigned char)*s++;
-        for (int e = 0; e < entries; ++e) {
+        bool cut = entries & 0x80;
+        if (cut) tracks.cut_times[tracks.cut_count++] = time;
+        for (int e = 0; e < (entries & 0x7F); ++e) {
             int j = (unsigned char)*s++;
             int mask = (unsigned char)*s++;
-            for (int c = 0; c < 6; ++c)
+            for (int c = 0; c < ANIM_CHANNELS; ++c)
                 if (mask & (1 << c)) {
-                    if (c < 3)
-                        position[j][c] = *s++ * ANIM_POSITION_UNIT;
-                    else
-                        angles[j][c - 3] = *s++ * (3.14159265f / 128);
+                    AnimationTrack& track = tracks.channel[j][c];
+                    float v = *s++ * (c < 3 ? ANIM_POSITION_UNIT : 3.14159265f / 128);
+                    if (cut && !(track.count && track.times[track.count - 1] == time)) {
+                        track.times[track.count] = time;
+                        track.values[track.count] =
+                            track.count ? track.values[track.count - 1] : (&start[j].position.x)[c];
+                        ++track.count;
+                    }
+                    if (c >= 3 && track.count) {
+                        float last = track.values[track.count - 1];
+                        v += 6.28318531f * floorf((last - v) / 6.28318531f + 0.5f);
+                    }
+                    track.times[track.count] = time;
+                    track.values[track.count++] = v;
                 }
         }
-        Keyframe& key = out[k];
-        key.time = time;
-        for (int j = 0; j < JOINT_COUNT; ++j) {
-            key.pose[j].position = position[j];
-            key.pose[j].rotation = euler_yxz(angles[j]);
-        }
     }
-    return int(s - stream);
+    return keys;
+}
+
+void animation_tracks_free(AnimationTracks& tracks)
+{
+    for (int j = 0; j < JOINT_COUNT; ++j)
+        for (int c = 0; c < ANIM_CHANNELS; ++c) {
+            delete[] tracks.channel[j][c].times;
+            delete[] tracks.channel[j][c].values;
+        }
+    delete[] tracks.cut_times;
+    memset(&tracks, 0, sizeof tracks);
+}
+
+float animation_track_value(const AnimationTrack& track, float time, float fallback, bool before)
+{
+    int n = track.count;
+    if (!n) return fallback;
+    const float* times = track.times;
+    if (time < times[0] || (before && time == times[0])) return track.values[0];
+    if (time > times[n - 1] || (!before && time == times[n - 1]) || n == 1)
+        return track.values[n - 1];
+    int k[4];
+    neighbours(find_segment(times, 1, n, time, before), n, times, 1, k);
+    float t[4], v[4];
+    for (int i = 0; i < 4; ++i) t[i] = times[k[i]], v[i] = track.values[k[i]];
+    return animation_curve(t, v, time);
 }

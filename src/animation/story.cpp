@@ -1,129 +1,133 @@
-// The story's timeline: authored keyframes (quantised, only what changes) for the camera rig and
-// the robot's idle gestures, the procedural walk, and the lights. At first use both are merged
-// into the one animation: a keyframe at every authored time and every walk key, each holding the
-// whole skeleton's pose.
+// The story's timeline: the authored tracks (story.txt, compiled by tools/storyc into
+// story_data.h) for the camera rig and the robot's gestures, the procedural walk, the lights,
+// and the direction's events. At first use they are merged into the one animation: a keyframe
+// on a grid fine enough for the walk (and two at every cut), each holding the whole pose.
 #include "animation/story.h"
 #include "animation/walk.h"
 #include "content/lights.h"
+#include "content/tempo.h"
+#include <math.h>
 #include <string.h>
 
 namespace {
 
-// ---- the authored keyframes ------------------------------------------------------------------
-// KEY(seconds since the previous keyframe, entries); entry: joint, component mask, values.
-#define KEY(dt, n) (signed char)((dt) / ANIM_TIME_UNIT + 0.5f), n
-#define QUANT(v)   (signed char)((v) >= 0 ? (v) + 0.5f : (v)-0.5f)
+struct StoryBeatMark {
+    const char* name;
+    int eighths;
+};
+
+// What story_data.h's values are written in (its macros quantise at compile time, so a value
+// that does not fit the stream's byte is a compile error at story.txt's line).
+#define KEY(dt, n) (signed char)(dt), (signed char)(n)
+#define CUT(dt, n) (signed char)(dt), (signed char)((n) | 0x80)
+#define QUANT(v)   int((v) >= 0 ? (v) + 0.5f : (v)-0.5f)
 #define P(m)       QUANT((m) / ANIM_POSITION_UNIT)
 #define A(deg)     QUANT((deg)*128.f / 180.f) // -180 <= deg < 180
 enum { PX = 1, PY = 2, PZ = 4, RX = 8, RY = 16, RZ = 32 };
-// The camera rig: the pivot (position relative to the robot's eyes, yaw), the camera on it
-// (height and distance from the pivot in the pivot's frame, pitch). Yaw 0: the camera in front of
-// the robot looking back at it (-z); yaw -180: behind, looking down the corridor (+z).
-#define PIVOT(y, z, yaw) J_CAMERA_PIVOT, PY | PZ | RY, P(y), P(z), A(yaw)
-#define CAM(h, r, pitch) J_CAMERA, PY | PZ | RX, P(h), P(r), A(pitch)
-#define PIVOT_YAW(yaw)   J_CAMERA_PIVOT, RY, A(yaw)
-// The pivot rides on the robot's eyes: an orbit centre at world height y is pivot y = y - EYE_Y.
-#define EYE_Y RIG_EYE_Y
-#define EYE_Z RIG_EYE_Z
 
-// Laid out by hand, a keyframe per line:
-// clang-format off
-const signed char authored[] = {
-    // Orbit: 405 degrees around the robot, the centre rising from its feet to its head.
-    KEY(0, 2), PIVOT(0.30f - EYE_Y, -EYE_Z, -45), CAM(0.15f, 2.4f, -4),
-    KEY(2, 2), PIVOT(0.45f - EYE_Y, -EYE_Z, 6), CAM(0.17f, 2.35f, -4),
-    KEY(2, 3), PIVOT(0.62f - EYE_Y, -EYE_Z, 56), CAM(0.2f, 2.3f, -5), J_HEAD, RY, A(20),
-    KEY(2, 5), PIVOT(0.80f - EYE_Y, -EYE_Z, 107), CAM(0.22f, 2.2f, -6),
-        J_SHOULDER_L, RX, A(-25), J_ELBOW_HELPER_L, RX, A(-30), J_ELBOW_L, RX, A(-30),
-    KEY(2, 3), PIVOT(1.0f - EYE_Y, -EYE_Z, 158), CAM(0.25f, 2.1f, -7), J_HEAD, RX | RY, A(-12), A(-25),
-    KEY(2, 5), PIVOT(1.2f - EYE_Y, -EYE_Z, -152), CAM(0.27f, 2.0f, -8),
-        J_SHOULDER_L, RX, A(-10), J_ELBOW_HELPER_L, RX, A(-10), J_ELBOW_L, RX, A(-10),
-    KEY(2, 3), PIVOT(1.4f - EYE_Y, -EYE_Z, -101), CAM(0.3f, 1.95f, -9), J_HEAD, RX | RY, A(0), A(0),
-    KEY(2, 5), PIVOT(1.58f - EYE_Y, -EYE_Z, -51), CAM(0.33f, 1.85f, -10),
-        J_SHOULDER_L, RX, A(0), J_ELBOW_HELPER_L, RX, A(0), J_ELBOW_L, RX, A(0),
-    KEY(2, 2), PIVOT(1.75f - EYE_Y, -EYE_Z, 0), CAM(0.35f, 1.7f, -10),
-    // Into the robot's eyes: around to its back, then forward into the head.
-    KEY(1.5f, 2), PIVOT(-0.06f, -0.06f, 90), CAM(0.25f, 1.1f, -8),
-    KEY(1.5f, 2), PIVOT(0, 0, -180), CAM(0.12f, 0.5f, -4),
-    KEY(1.25f, 1), CAM(0.03f, 0.3f, -1), // just behind the head: through it quickly
-    KEY(0.75f, 1), CAM(0, 0, 0),
-    // The robot's view while the corridor lights switch on; then it tilts down, the walk starts.
-    KEY(14, 0),
-    KEY(2.5f, 1), J_CAMERA, RX, A(-75), // it looks down at itself
-    KEY(1.5f, 0),
-    // Up and back: the walk seen from above.
-    KEY(3, 2), J_CAMERA_PIVOT, PY, P(0.45f), CAM(0, 1.5f, -35),
-    KEY(7, 0),
-    // Down to the legs, and once around them.
-    KEY(3.5f, 2), J_CAMERA_PIVOT, PY | PZ, P(0.45f - EYE_Y), P(-EYE_Z), CAM(0.05f, 1.0f, -8),
-    KEY(1.5f, 0),
-    KEY(1.5f, 1), PIVOT_YAW(-160),
-    KEY(1.5f, 1), PIVOT_YAW(-109),
-    KEY(1.5f, 1), PIVOT_YAW(-38),
-    KEY(1.5f, 1), PIVOT_YAW(38),
-    KEY(1.5f, 1), PIVOT_YAW(109),
-    KEY(1.5f, 1), PIVOT_YAW(160),
-    KEY(1.5f, 1), PIVOT_YAW(-180),
-    // Back up into the robot's view until the end.
-    KEY(2.5f, 2), PIVOT(-0.4f, -0.05f, -180), CAM(0.1f, 0.6f, -5),
-    KEY(2.5f, 2), PIVOT(0, 0, -180), CAM(0, 0, 0),
-    KEY(10.5f, 0),
-};
-// clang-format on
+#include "story_data.h" // generated at build time from story.txt
 
-// The walk: starts at 36 s, 67 steps of 0.6 s (100 steps a minute), a foot travels 0.9 m per
-// swing (0.75 m/s), keys every 0.1 s, swings of 0.4 s.
-const Walk WALK = {36.f, 67, 0.6f, 0.9f, 6, 4, 0.12f, 0.085f, 0.015f, 0.8f};
+static_assert(STORY_BPM == TEMPO_BPM && STORY_BEATS_PER_BAR == BEATS_PER_BAR,
+              "story.txt's tempo line must be src/content/tempo.h's");
 
-const float DURATION = 80.f;
-
-const StoryBeat beats[] = {
-    {"orbit_low", 2.f},       {"orbit_high", 14.f},      {"robot_view_dark", 22.f},
-    {"robot_view_lit", 34.f}, {"walk_tilt_down", 38.5f}, {"walk_from_above", 46.f},
-    {"legs_orbit", 57.5f},    {"final_view", 79.f},
-};
+const float DURATION = STORY_LENGTH_EIGHTHS * ANIM_TIME_UNIT;
+const int EVENT_COUNT = sizeof story_events / 3;
+const int BEAT_COUNT = sizeof story_beat_marks / sizeof story_beat_marks[0];
+const int CUTS_MAX = 32;
 
 Animation story; // zero until built (POD: no constructor runs)
+Walk walk;
+bool walk_ready;
+float cuts[CUTS_MAX];
+int cut_count;
+glm::vec3 head_bind; // the head joint in bind pose (world)
+
+// The view in force at `time` (`before`: just before it, where a view starts exactly there).
+int view_at(float time, bool before)
+{
+    int view = STORY_VIEW_START;
+    float t = 0;
+    for (int e = 0; e < EVENT_COUNT; ++e) {
+        const unsigned char* x = story_events + 3 * e;
+        t += x[0] * ANIM_TIME_UNIT;
+        if (before ? t >= time : t > time) break;
+        if (x[1] == STORY_EVENT_VIEW) view = x[2];
+    }
+    return view;
+}
+
+void add_cut(float time)
+{
+    for (int i = 0; i < cut_count; ++i)
+        if (fabsf(cuts[i] - time) < 1e-4f) return;
+    if (cut_count == CUTS_MAX) return;
+    int i = cut_count++;
+    for (; i > 0 && cuts[i - 1] > time; --i) cuts[i] = cuts[i - 1]; // kept sorted
+    cuts[i] = time;
+}
 
 void build()
 {
+    const Walk& w = story_walk();
     JointPose bind[JOINT_COUNT];
     rig_bind_joint_poses(bind);
-    const int AUTHORED_KEYS = animation_count_keys(authored, sizeof authored);
-    Animation track;
-    track.duration = DURATION;
-    track.keyframe_count = AUTHORED_KEYS;
-    track.keyframes = new Keyframe[AUTHORED_KEYS];
-    animation_decode(authored, AUTHORED_KEYS, bind, track.keyframes);
+    JointKey start[JOINT_COUNT];
+    for (int j = 0; j < JOINT_COUNT; ++j) start[j] = {bind[j].position, glm::vec3(0)};
+    Joint rig[JOINT_COUNT];
+    rig_bind_pose(rig);
+    glm::mat4 bind_world[JOINT_COUNT];
+    rig_world_matrices(rig, bind, bind_world);
+    head_bind = glm::vec3(bind_world[J_HEAD][3]);
 
-    // Merge the authored times and the walk's keys (both sorted); near coincidences are one key.
-    int walk_keys = walk_key_count(WALK);
-    float* times = new float[AUTHORED_KEYS + walk_keys];
-    int n = 0, a = 0, w = 0;
-    while (a < AUTHORED_KEYS || w < walk_keys) {
-        float ta = a < AUTHORED_KEYS ? track.keyframes[a].time : 1e9f;
-        float tw = w < walk_keys ? walk_key_time(WALK, w) : 1e9f;
-        float t = ta < tw ? ta : tw;
-        if (ta - t < 1e-3f) ++a;
-        if (tw - t < 1e-3f) ++w;
-        times[n++] = t;
+    AnimationTracks tracks;
+    animation_decode(story_keys, sizeof story_keys, start, tracks);
+    // The instants where the picture jumps: the stream's cuts and the changes of view.
+    for (int i = 0; i < tracks.cut_count; ++i) add_cut(tracks.cut_times[i]);
+    float t = 0;
+    for (int e = 0; e < EVENT_COUNT; ++e) {
+        t += story_events[3 * e] * ANIM_TIME_UNIT;
+        if (story_events[3 * e + 1] == STORY_EVENT_VIEW && t > 0) add_cut(t);
     }
 
-    glm::vec3 eye = rig_eye();
+    // Keyframes on the walk's grid (every authored instant lies on it: an eighth note is a
+    // whole number of grid steps in the story's walk), two at each cut: before and after.
+    float step = walk_key_step(w);
+    int grid = int(DURATION / step + 0.5f) + 1;
     story.duration = DURATION;
-    story.keyframe_count = n;
-    story.keyframes = new Keyframe[n];
-    for (int k = 0; k < n; ++k) {
-        Keyframe& key = story.keyframes[k];
-        key.time = times[k];
-        animation_sample(track, key.time, key.pose);
-        walk_pose(WALK, key.time, key.pose);
-        // The camera pivot rides along with the robot's eyes.
-        key.pose[J_CAMERA_PIVOT].position +=
-            eye + key.pose[J_ROOT].position - bind[J_ROOT].position;
+    story.keyframe_count = grid + cut_count;
+    story.keyframes = new Keyframe[story.keyframe_count];
+    int n = 0, c = 0;
+    for (int g = 0; g < grid; ++g) {
+        float time = g * step;
+        if (g == grid - 1) time = DURATION;
+        bool at_cut = c < cut_count && fabsf(cuts[c] - time) < 0.5f * step;
+        if (at_cut) time = cuts[c++];
+        for (int side = at_cut ? 0 : 1; side < 2; ++side) {
+            Keyframe& key = story.keyframes[n++];
+            bool before = side == 0;
+            key.time = time;
+            for (int j = 0; j < JOINT_COUNT; ++j)
+                for (int k = 0; k < ANIM_CHANNELS; ++k)
+                    (&key.pose[j].position.x)[k] = animation_track_value(
+                        tracks.channel[j][k], time, (&start[j].position.x)[k], before);
+            walk_pose(w, time, key.pose);
+            // The camera pivot sits on its anchor: the robot's eyes, where they are now (along
+            // the corridor only, so the camera does not shake with the gait), start or stop.
+            int view = view_at(time, before);
+            float z = view == STORY_VIEW_START  ? 0
+                      : view == STORY_VIEW_STOP ? walk_distance(w)
+                                                : walk_root_z(w, time);
+            key.pose[J_CAMERA_PIVOT].position += rig_eye() + glm::vec3(0, 0, z);
+        }
     }
-    delete[] times;
-    delete[] track.keyframes;
+    story.keyframe_count = n;
+    animation_tracks_free(tracks);
+}
+
+float smooth(float x)
+{
+    x = x < 0 ? 0 : (x > 1 ? 1 : x);
+    return x * x * (3 - 2 * x);
 }
 
 } // namespace
@@ -136,13 +140,40 @@ const Animation& story_animation()
 
 float story_duration() { return DURATION; }
 int story_keyframe_count() { return story_animation().keyframe_count; }
-int animation_data_bytes() { return int(sizeof authored + sizeof WALK); }
-const Walk& story_walk() { return WALK; }
+int animation_data_bytes() { return int(sizeof story_keys + sizeof story_events); }
+
+const Walk& story_walk()
+{
+    if (!walk_ready) {
+        story_walk_parameters(walk);
+        walk_ready = true;
+    }
+    return walk;
+}
 
 int story_beats(const StoryBeat** out)
 {
+    static StoryBeat beats[BEAT_COUNT];
+    for (int b = 0; b < BEAT_COUNT; ++b)
+        beats[b] = {story_beat_marks[b].name, story_beat_marks[b].eighths * ANIM_TIME_UNIT};
     *out = beats;
-    return int(sizeof beats / sizeof beats[0]);
+    return BEAT_COUNT;
+}
+
+int story_cuts(const float** times)
+{
+    story_animation();
+    *times = cuts;
+    return cut_count;
+}
+
+const char* story_title() { return story_title_text; }
+const char* story_group() { return story_group_text; }
+const char* story_thanks() { return story_thanks_text; }
+int story_credits(const char* const (**credits)[2])
+{
+    *credits = story_credit_lines;
+    return STORY_CREDIT_COUNT;
 }
 
 void story_pose(float time, JointPose* pose)
@@ -152,13 +183,63 @@ void story_pose(float time, JointPose* pose)
     animation_sample(story_animation(), time, pose);
 }
 
-glm::mat4 story_camera_matrix(const glm::mat4* world) { return world[J_CAMERA]; }
+glm::mat4 story_camera_matrix(const glm::mat4* world, int view)
+{
+    if (view != STORY_VIEW_EYES) return world[J_CAMERA];
+    story_animation(); // (head_bind)
+    // Out of the eyes, looking where the face looks (+z of the head's frame: the camera's -z).
+    glm::mat4 eyes = world[J_HEAD];
+    eyes[3] = world[J_HEAD] * glm::vec4(rig_eye() - head_bind, 1);
+    eyes[0] = -eyes[0];
+    eyes[2] = -eyes[2];
+    return eyes;
+}
+
+void story_direction(float time, StoryDirection& d)
+{
+    memset(&d, 0, sizeof d);
+    const float beat = seconds_per_beat();
+    d.view = STORY_VIEW_START;
+    float t = 0, view_at = 0, flash_at = -1e9f, fade_at = 0, fade_length = 0, card_at = 0,
+          card_off = -1;
+    int fade = -1, card = STORY_CARD_NONE, shown = STORY_CARD_NONE;
+    for (int e = 0; e < EVENT_COUNT; ++e) {
+        const unsigned char* x = story_events + 3 * e;
+        t += x[0] * ANIM_TIME_UNIT;
+        if (t > time) break;
+        switch (x[1]) {
+        case STORY_EVENT_VIEW: d.view = x[2], view_at = t; break;
+        case STORY_EVENT_FLASH: flash_at = t; break;
+        case STORY_EVENT_CARD:
+            if (x[2] != STORY_CARD_NONE)
+                shown = card = x[2], card_at = t;
+            else
+                card = STORY_CARD_NONE, card_off = t;
+            break;
+        default: fade = x[1], fade_at = t, fade_length = x[2] * ANIM_TIME_UNIT; break;
+        }
+    }
+    d.view_since = time - view_at;
+    if (fade >= 0) {
+        float f = smooth((time - fade_at) / fade_length);
+        d.fade = fade == STORY_EVENT_FADE_IN ? 1 - f : f;
+    }
+    // The flash: 85 % white at the cut, gone half a beat later.
+    float since_flash = (time - flash_at) / (0.5f * beat);
+    d.flash = since_flash < 1 ? 0.85f * (1 - since_flash) * (1 - since_flash) : 0;
+    d.hud = d.view == STORY_VIEW_EYES ? smooth(d.view_since / beat) : 0;
+    d.card = shown;
+    d.card_alpha = card != STORY_CARD_NONE ? smooth((time - card_at) / beat)
+                                           : 1 - smooth((time - card_off) / beat);
+    if (shown == STORY_CARD_NONE) d.card_alpha = 0;
+}
 
 void story_evaluate(float time, StoryFrame& frame)
 {
     memset(&frame, 0, sizeof frame);
     if (time < 0) time = 0;
     if (time > DURATION) time = DURATION;
+    story_direction(time, frame.direction);
     Joint rig[JOINT_COUNT];
     rig_bind_pose(rig);
     JointPose pose[JOINT_COUNT];
@@ -166,15 +247,24 @@ void story_evaluate(float time, StoryFrame& frame)
     glm::mat4 world[JOINT_COUNT];
     rig_world_matrices(rig, pose, world);
     rig_skinning_matrices(rig, world, frame.joints);
+    frame.walked = pose[J_ROOT].position.z;
 
-    // The camera: translation and rotation out of the camera joint's world matrix.
-    glm::mat4 camera = story_camera_matrix(world);
+    // The camera: translation and rotation out of the camera's world matrix.
+    int view = frame.direction.view;
+    glm::mat4 camera = story_camera_matrix(world, view);
     frame.eye = glm::vec3(camera[3]);
     glm::mat3 rotation = glm::mat3(camera);
     glm::mat3 inverse_rotation = glm::transpose(rotation); // rigid: inverse = transpose
     frame.view = glm::mat4(inverse_rotation);
     frame.view[3] = glm::vec4(-(inverse_rotation * frame.eye), 1);
     frame.fov_y = STORY_FOV_Y;
+    glm::vec3 forward = -rotation[2];
+    frame.heading = atan2f(forward.x, forward.z) * (180 / 3.14159265f);
+    // In its own eyes the robot's head is not drawn: its bodies collapse to a point.
+    if (view == STORY_VIEW_EYES) {
+        frame.joints[J_HEAD] = glm::mat4(0);
+        frame.joints[J_HEAD][3] = world[J_HEAD][3];
+    }
 
     const Light* lights = light_table();
     for (int i = 0; i < LIGHT_COUNT; ++i) frame.light_intensity[i] = light_level(lights[i], time);

@@ -1,11 +1,13 @@
 #include "content/lights.h"
 #include "content/room_dimensions.h"
+#include "content/tempo.h"
 
 namespace {
 
-// Room lights glow from the start; corridor light k switches on at CORRIDOR_ON + k * ON_STEP.
+// Room lights glow from the start; corridor light k switches on at CORRIDOR_ON + k * ON_STEP:
+// on the beat, one per 2 beats from bar 11.5 (tempo.h's map: lamp 10 on bar 16, the tilt).
 const float ROOM_INTENSITY = 5.f, CORRIDOR_INTENSITY = 12.f;
-const float CORRIDOR_ON = 23.f, ON_STEP = 1.f;
+const float CORRIDOR_ON = bar_time(11, 2), ON_STEP = 2 * seconds_per_beat();
 // Corridor lamps from near to far.
 const float LAMP_Z0 = 7.0f, LAMP_STEP = 5.0f;
 

@@ -314,6 +314,13 @@ def check_package(args, work, video):
     for needle in ("Windows 10", "OpenGL 4.6", "/w", "1280x720", "letterboxed", "16:9",
                    "desktop resolution", "test-unpacked.exe", "ntivirus", "PARTY"):
         check(needle in nfo, ".nfo does not mention %r" % needle)
+    # The title, group and credits are the story's (src/animation/story.txt), which the exe's
+    # cards show: one owner.
+    sys.path.insert(0, os.path.join(args.source, "tools", "lib"))
+    import story_text
+    story = story_text.read(os.path.join(args.source, "src", "animation", "story.txt"))
+    for needle in [story.title, "by " + story.group, story.thanks] + [w for _, w in story.credits]:
+        check(needle in nfo, ".nfo does not show the story's %r" % needle)
     check(png_size(os.path.join(out, "test.png")) == (1920, 1080), "screenshot is not 1920x1080")
     if video:
         stream, _ = ffprobe(os.path.join(out, "test-1080p60.mp4"))

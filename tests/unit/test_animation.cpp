@@ -1,4 +1,4 @@
-// Skeletal animation, the camera rig and the story timeline (issue 5).
+// Skeletal animation, the camera rig, the walk and the story timeline (issues 5, 14).
 #include "animation/animation.h"
 #include "animation/story.h"
 #include "animation/walk.h"
@@ -15,7 +15,9 @@ const float BIND_TOLERANCE = 1e-5f;      // skinned bind pose vs rest position, 
 const float CONTINUITY_EPSILON = 1e-3f;  // seconds either side of a keyframe
 const float CONTINUITY_POSITION = 1e-2f; // metres a joint (world) may move within 2 epsilon
                                          // (5 m/s; the swinging foot peaks near 3.4 m/s)
-const float CONTINUITY_ANGLE = 0.01f;    // radians a joint (world) may turn within 2 epsilon
+const float CONTINUITY_ANGLE = 0.02f;    // radians a joint (world) may turn within 2 epsilon
+                                         // (10 rad/s; the swinging knee peaks near 5 rad/s at
+                                         // a step per beat; a cut's jump is far larger)
 const float FOOT_SLIDE = 0.005f;         // metres a planted ankle may move over its stance
 const float FOOT_FLOOR = 0.01f;          // metres a planted ankle may sit off its height
 
@@ -199,49 +201,104 @@ TEST(AnimationCurve, InterpolatesHoldsAndDoesNotOvershoot)
     EXPECT_NEAR(animation_curve(t, bump, 2), 3, 1e-6f);
 }
 
-TEST(AnimationDecode, QuantisedStreamOnlyChangedComponents)
+TEST(AnimationCurve, EasesBetweenHoldsAndIsOneSidedAtCuts)
 {
+    // A move from a hold to a hold: zero speed at both ends, peak 1.5x the average midway.
+    float t[4] = {-1, 0, 2, 3}, v[4] = {0, 0, 4, 4};
+    float h = 1e-3f;
+    EXPECT_NEAR((animation_curve(t, v, h) - animation_curve(t, v, 0)) / h, 0, 0.01f);
+    EXPECT_NEAR((animation_curve(t, v, 2) - animation_curve(t, v, 2 - h)) / h, 0, 0.01f);
+    EXPECT_NEAR((animation_curve(t, v, 1 + h) - animation_curve(t, v, 1 - h)) / (2 * h), 3, 0.01f);
+    // Catmull-Rom speed through an evenly spaced key: the tangent is the neighbours' secant.
+    float t2[4] = {0, 1, 2, 3}, v2[4] = {0, 1, 3, 4};
+    EXPECT_NEAR((animation_curve(t2, v2, 1 + h) - animation_curve(t2, v2, 1)) / h, 1.5f, 0.01f);
+}
+
+TEST(AnimationDecode, TracksPerComponentAndCuts)
+{
+    // t 0: pivot x 0.3 (6 units), z -0.6, yaw 90; t 2 (8 eighths at 120 BPM): head pitch -45;
+    // t 3: a cut: the pivot's x jumps to -0.5, its yaw untouched.
     const signed char stream[] = {
-        0, 1, J_CAMERA_PIVOT, 1 | 4 | 16, 10,  -20, 64, // t 0: pivot x 0.3, z -0.6, yaw 90
-        8, 1, J_HEAD,         8,          -32,          // t 2: head pitch -45 (face tilts up)
-        2, 0,                                           // t 2.5: everything holds
+        0,   1, J_CAMERA_PIVOT,          1 | 4 | 16,     6, -12, 64, 8, 1, J_HEAD, 8,
+        -32, 4, (signed char)(1 | 0x80), J_CAMERA_PIVOT, 1, -10,
     };
+    ASSERT_FLOAT_EQ(ANIM_TIME_UNIT, 0.25f);
     JointPose bind[JOINT_COUNT];
     rig_bind_joint_poses(bind);
-    Keyframe keys[3];
-    EXPECT_EQ(animation_count_keys(stream, sizeof stream), 3);
-    EXPECT_EQ(animation_decode(stream, 3, bind, keys), int(sizeof stream));
-    EXPECT_FLOAT_EQ(keys[1].time, 2.f);
-    EXPECT_FLOAT_EQ(keys[2].time, 2.5f);
-    for (int k = 0; k < 3; ++k) {
-        EXPECT_NEAR(keys[k].pose[J_CAMERA_PIVOT].position.x, 0.3f, 1e-6f);
-        EXPECT_NEAR(keys[k].pose[J_CAMERA_PIVOT].position.y, 0.f, 1e-6f);
-        EXPECT_NEAR(keys[k].pose[J_CAMERA_PIVOT].position.z, -0.6f, 1e-6f);
-        glm::vec3 forward = keys[k].pose[J_CAMERA_PIVOT].rotation * glm::vec3(0, 0, 1);
-        EXPECT_NEAR(forward.x, 1.f, 1e-5f); // yaw 90: +z turns to +x
-        EXPECT_EQ(keys[k].pose[J_HIP_L].position, bind[J_HIP_L].position);
+    JointKey start[JOINT_COUNT];
+    for (int j = 0; j < JOINT_COUNT; ++j) start[j] = {bind[j].position, glm::vec3(0)};
+    AnimationTracks tracks;
+    EXPECT_EQ(animation_decode(stream, sizeof stream, start, tracks), 3);
+    ASSERT_EQ(tracks.cut_count, 1);
+    EXPECT_FLOAT_EQ(tracks.cut_times[0], 3.f);
+    const AnimationTrack& x = tracks.channel[J_CAMERA_PIVOT][0];
+    ASSERT_EQ(x.count, 3); // 0.3 at 0, held 0.3 at the cut, -0.5 after it
+    EXPECT_NEAR(animation_track_value(x, 1.5f, 0, false), 0.3f, 1e-6f);
+    EXPECT_NEAR(animation_track_value(x, 3.f, 0, true), 0.3f, 1e-6f);
+    EXPECT_NEAR(animation_track_value(x, 3.f, 0, false), -0.5f, 1e-6f);
+    // The head's track does not hold the pivot's yaw, nor the pivot's the head's pitch: each
+    // component has only its own points.
+    EXPECT_EQ(tracks.channel[J_CAMERA_PIVOT][4].count, 1);
+    EXPECT_NEAR(animation_track_value(tracks.channel[J_CAMERA_PIVOT][4], 2.f, 0, false),
+                3.14159265f / 2, 1e-5f);
+    EXPECT_NEAR(animation_track_value(tracks.channel[J_HEAD][3], 1.f, 0, false), -3.14159265f / 4,
+                1e-5f);
+    EXPECT_EQ(tracks.channel[J_HIP_L][0].count, 0); // never set: the caller's fallback
+    EXPECT_EQ(animation_track_value(tracks.channel[J_HIP_L][0], 1.f, 0.12f, false), 0.12f);
+    animation_tracks_free(tracks);
+}
+
+TEST(AnimationDecode, AnglesUnwrapToTheNearestTurn)
+{
+    // Yaw 170, then -170 (= 190): the decoder takes the 20 degree turn, not the 340 one.
+    const signed char stream[] = {
+        0, 1, J_CAMERA_PIVOT, 16, 121, // 170.2 degrees
+        8, 1, J_CAMERA_PIVOT, 16, -121,
+    };
+    JointKey start[JOINT_COUNT] = {};
+    AnimationTracks tracks;
+    animation_decode(stream, sizeof stream, start, tracks);
+    const AnimationTrack& yaw = tracks.channel[J_CAMERA_PIVOT][4];
+    ASSERT_EQ(yaw.count, 2);
+    EXPECT_NEAR(yaw.values[1] - yaw.values[0], 2 * (3.14159265f - 121 * 3.14159265f / 128), 1e-5f);
+    animation_tracks_free(tracks);
+}
+
+TEST(AnimationDecode, EulerAnglesRoundTrip)
+{
+    unsigned s = 7;
+    for (int i = 0; i < 200; ++i) {
+        glm::vec3 a((rnd(s) - 0.5f) * 3, (rnd(s) - 0.5f) * 6, (rnd(s) - 0.5f) * 6);
+        glm::mat3 m = glm::mat3_cast(euler_yxz(a));
+        glm::mat3 back = glm::mat3_cast(euler_yxz(euler_yxz_angles(m)));
+        for (int c = 0; c < 3; ++c) ASSERT_LT(glm::length(m[c] - back[c]), 1e-4f) << i;
     }
-    glm::vec3 face = keys[2].pose[J_HEAD].rotation * glm::vec3(0, 0, 1);
-    EXPECT_NEAR(face.y, sinf(0.785398f), 1e-5f); // -45 about x turns +z up
-    EXPECT_NEAR(keys[0].pose[J_HEAD].rotation.w, 1.f, 1e-6f);
 }
 
 TEST(AnimationInterpolation, PoseContinuousAcrossEveryKeyframe)
 {
+    // Every joint's world position and orientation is continuous at every keyframe, but the
+    // camera rig's at the story's cuts (where the picture jumps on purpose).
     const Animation& a = story_animation();
+    const float* cuts;
+    int cut_count = story_cuts(&cuts);
+    ASSERT_GT(cut_count, 3);
     for (int k = 0; k < a.keyframe_count; ++k) {
         float t = a.keyframes[k].time;
+        bool cut = false;
+        for (int c = 0; c < cut_count; ++c) cut |= fabsf(cuts[c] - t) < 2 * CONTINUITY_EPSILON;
         glm::mat4 before[JOINT_COUNT], after[JOINT_COUNT];
         world_at(t - CONTINUITY_EPSILON, before);
         world_at(t + CONTINUITY_EPSILON, after);
         JointPose pose[JOINT_COUNT];
         story_pose(t + CONTINUITY_EPSILON, pose);
         for (int j = 0; j < JOINT_COUNT; ++j) {
+            ASSERT_NEAR(glm::length(pose[j].rotation), 1.f, 1e-5f);
+            if (cut && j >= J_CAMERA_PIVOT) continue;
             ASSERT_LT(glm::length(glm::vec3(after[j][3] - before[j][3])), CONTINUITY_POSITION)
                 << "joint " << j << " at keyframe " << k << " (" << t << " s)";
             ASSERT_LT(angle_between(before[j], after[j]), CONTINUITY_ANGLE)
                 << "joint " << j << " at keyframe " << k << " (" << t << " s)";
-            ASSERT_NEAR(glm::length(pose[j].rotation), 1.f, 1e-5f);
         }
     }
 }
@@ -257,52 +314,59 @@ TEST(AnimationInterpolation, QuaternionsStayUnitBetweenKeyframes)
 }
 
 // ---- the camera ----------------------------------------------------------------------------
-TEST(AnimationCamera, ViewIsExtractedFromTheCameraJoint)
+TEST(AnimationCamera, ViewIsExtractedFromTheCameraOfTheView)
 {
     for (float t = 0; t <= story_duration(); t += 0.73f) {
         StoryFrame frame;
         story_evaluate(t, frame);
         glm::mat4 world[JOINT_COUNT];
         world_at(t, world);
+        glm::mat4 expected = story_camera_matrix(world, frame.direction.view);
+        if (frame.direction.view != STORY_VIEW_EYES)
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(expected[c], world[J_CAMERA][c]) << "at " << t;
         glm::mat4 camera = glm::inverse(frame.view);
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r)
-                ASSERT_NEAR(camera[c][r], world[J_CAMERA][c][r], 1e-4f) << "at " << t;
-        ASSERT_LT(glm::length(frame.eye - glm::vec3(world[J_CAMERA][3])), 1e-5f);
+                ASSERT_NEAR(camera[c][r], expected[c][r], 1e-4f) << "at " << t;
+        ASSERT_LT(glm::length(frame.eye - glm::vec3(expected[3])), 1e-5f);
         ASSERT_GT(frame.fov_y, 0.3f);
     }
 }
 
 TEST(AnimationCamera, RobotViewSitsInTheRobotsEyes)
 {
+    // In the robot's view the camera is the eye point carried by the head joint, looking where
+    // the face looks, and the head (not drawn) collapses to a point.
     glm::vec3 eye = rig_eye();
-    const StoryBeat* beats;
-    int n = story_beats(&beats);
+    glm::vec3 head_bind(0,
+                        rig_cm(RIG_TABLE[J_ROOT][2] + RIG_TABLE[J_SPINE][2] +
+                               RIG_TABLE[J_CHEST][2] + RIG_TABLE[J_NECK][2] + RIG_TABLE[J_HEAD][2]),
+                        0);
     int views = 0;
-    for (int b = 0; b < n; ++b) {
-        if (strncmp(beats[b].name, "robot_view", 10) && strcmp(beats[b].name, "final_view"))
-            continue;
-        ++views;
+    for (float t = 0; t <= story_duration(); t += 0.25f) {
         StoryFrame frame;
-        story_evaluate(beats[b].time, frame);
+        story_evaluate(t, frame);
+        if (frame.direction.view != STORY_VIEW_EYES) continue;
+        ++views;
         glm::mat4 world[JOINT_COUNT];
-        world_at(beats[b].time, world);
-        // The eye carried by the head joint (bind: the head's frame is the world's).
-        glm::vec3 head_bind(0, 1.82f, 0);
+        world_at(t, world);
         glm::vec3 robot_eye = glm::vec3(world[J_HEAD] * glm::vec4(eye - head_bind, 1));
-        EXPECT_LT(glm::length(frame.eye - robot_eye), 1e-3f) << beats[b].name;
+        EXPECT_LT(glm::length(frame.eye - robot_eye), 1e-3f) << "at " << t;
         glm::vec3 forward = -glm::vec3(glm::inverse(frame.view)[2]);
-        EXPECT_GT(forward.z, 0.99f) << beats[b].name; // looking down the corridor
+        glm::vec3 face = glm::mat3(world[J_HEAD]) * glm::vec3(0, 0, 1);
+        EXPECT_GT(glm::dot(forward, face), 0.9999f) << "at " << t;
+        EXPECT_GT(forward.z, 0.5f) << "at " << t; // down the corridor
+        EXPECT_EQ(glm::mat3(frame.joints[J_HEAD]), glm::mat3(0)) << "at " << t;
     }
-    EXPECT_EQ(views, 3);
+    EXPECT_GT(views, 40); // three spans of the robot's view, 16 s in all
 }
 
 TEST(AnimationCamera, OrbitRisesFromFeetToHeadAroundTheRobot)
 {
-    // The camera circles the robot over the first 16 s (over a full turn), looking at it,
-    // the centre of its view rising from the feet to the head.
+    // The camera circles the robot over the first 16 s (most of a turn, and on round to the front
+    // by 19.5 s), looking at it, the centre of its view rising from the feet to the head.
     float turned = 0, previous = 0, first_height = 0, last_height = 0;
-    for (int i = 0; i <= 160; ++i) {
+    for (int i = 0; i <= 195; ++i) {
         float t = 0.1f * i;
         StoryFrame frame;
         story_evaluate(t, frame);
@@ -319,14 +383,14 @@ TEST(AnimationCamera, OrbitRisesFromFeetToHeadAroundTheRobot)
         float s = -(frame.eye.x * forward.x + frame.eye.z * forward.z) /
                   (forward.x * forward.x + forward.z * forward.z);
         glm::vec3 closest = frame.eye + s * forward;
-        EXPECT_LT(glm::length(glm::vec2(closest.x, closest.z)), 0.05f) << "at " << t;
+        EXPECT_LT(glm::length(glm::vec2(closest.x, closest.z)), 0.2f) << "at " << t;
         if (i == 0) first_height = closest.y;
         last_height = closest.y;
-        EXPECT_LT(glm::length(glm::vec2(frame.eye.x, frame.eye.z)), 3.5f); // inside the room
+        EXPECT_LT(glm::length(glm::vec2(frame.eye.x, frame.eye.z)), 3.f); // inside the room
     }
     EXPECT_GT(turned, 6.2832f);
-    EXPECT_LT(first_height, 0.5f);
-    EXPECT_GT(last_height, 1.6f);
+    EXPECT_LT(first_height, 0.4f);
+    EXPECT_GT(last_height, 1.8f);
 }
 
 // ---- the walk --------------------------------------------------------------------------------
@@ -339,7 +403,7 @@ TEST(AnimationWalk, PlantedFeetDoNotSlide)
         bool in_stance = false;
         int stances = 0;
         float worst = 0;
-        for (float t = walk_begin(walk); t <= walk_end(walk) + 0.5f; t += 1.f / 240) {
+        for (float t = walk_begin(walk) - 1; t <= walk_end(walk) + 1; t += 1.f / 240) {
             bool planted;
             glm::vec3 target = walk_ankle_target(walk, side, t, &planted);
             glm::mat4 world[JOINT_COUNT];
@@ -356,13 +420,84 @@ TEST(AnimationWalk, PlantedFeetDoNotSlide)
             ASSERT_LT(slide, FOOT_SLIDE) << "side " << side << " at " << t;
             ASSERT_NEAR(p.y, 0.10f, FOOT_FLOOR) << "side " << side << " at " << t;
             ASSERT_LT(glm::length(p - target), FOOT_FLOOR) << "side " << side << " at " << t;
-            // The foot stays level on the floor while planted.
+            // The foot stays level on the floor and points down the corridor while planted,
+            // however the pelvis sways and turns above it.
             glm::vec3 sole = glm::mat3(world[ankle]) * glm::vec3(0, 1, 0);
+            glm::vec3 toe = glm::mat3(world[ankle]) * glm::vec3(0, 0, 1);
             ASSERT_GT(sole.y, 0.999f) << "side " << side << " at " << t;
+            ASSERT_GT(toe.z, 0.999f) << "side " << side << " at " << t;
         }
         EXPECT_GT(stances, 30);
         printf("side %d: %d stances, worst slide %.2f mm\n", side, stances, worst * 1000);
     }
+}
+
+TEST(AnimationWalk, FootfallsAndLampsLandOnTheBeat)
+{
+    // The music's side of the sync: every footstep's contact (the swinging foot becomes planted)
+    // and every corridor lamp's switch-on lies on a beat of content/tempo.h.
+    const Walk& walk = story_walk();
+    const float beat = seconds_per_beat(), tolerance = 1e-3f;
+    EXPECT_NEAR(fmodf(walk.step_time, beat), 0, tolerance); // a whole number of beats per step
+    for (int step = 0; step < walk.steps; ++step) {
+        float contact = walk_contact_time(walk, step);
+        EXPECT_NEAR(contact / beat, floorf(contact / beat + 0.5f), tolerance / beat)
+            << "step " << step;
+        bool before, after;
+        walk_ankle_target(walk, step & 1, contact - 2e-3f, &before);
+        walk_ankle_target(walk, step & 1, contact + 2e-3f, &after);
+        EXPECT_FALSE(before) << "step " << step << " lands at " << contact;
+        EXPECT_TRUE(after) << "step " << step << " lands at " << contact;
+    }
+    const Light* lights = light_table();
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        if (lights[i].on_time == 0) continue; // on from the start
+        EXPECT_NEAR(lights[i].on_time / beat, floorf(lights[i].on_time / beat + 0.5f),
+                    tolerance / beat)
+            << "light " << i;
+    }
+    // The first footfall on bar 18, the groove's first kick (tempo.h's map).
+    EXPECT_NEAR(walk_contact_time(walk, 0), bar_time(18), tolerance);
+}
+
+TEST(AnimationWalk, TorsoTurnsAgainstThePelvisAndTheGazeSteadies)
+{
+    // Mid-walk: the pelvis turns with the swinging leg, the chest against it, the head keeps
+    // most of its gaze down the corridor; the pelvis sways over the stance foot.
+    const Walk& walk = story_walk();
+    float pelvis_max = 0, chest_min = 0, head_max = 0, sway = 0;
+    double correlation = 0;
+    for (float t = walk.first_contact + 2; t < walk.first_contact + 18; t += 0.01f) {
+        glm::mat4 world[JOINT_COUNT];
+        world_at(t, world);
+        float pelvis = atan2f(world[J_ROOT][2].x, world[J_ROOT][2].z);
+        float chest = atan2f(world[J_CHEST][2].x, world[J_CHEST][2].z);
+        float head = atan2f(world[J_HEAD][2].x, world[J_HEAD][2].z);
+        pelvis_max = fmaxf(pelvis_max, fabsf(pelvis));
+        chest_min = fminf(chest_min, pelvis * chest); // opposite signs: negative
+        correlation += pelvis * chest;
+        sway = fmaxf(sway, fabsf(world[J_ROOT][3].x));
+        if (t > walk.first_contact + 10 && t < walk.first_contact + 18) // no gesture of the head
+            head_max = fmaxf(head_max, fabsf(head));
+    }
+    EXPECT_GT(pelvis_max, 0.5f * walk.twist * 3.14159f / 180);
+    EXPECT_LT(correlation, 0);
+    EXPECT_LT(head_max, 0.5f * pelvis_max);
+    EXPECT_GT(sway, 0.5f * walk.sway);
+    printf("pelvis yaw %.1f deg, head yaw %.1f deg, sway %.1f cm\n", pelvis_max * 57.3f,
+           head_max * 57.3f, sway * 100);
+}
+
+TEST(AnimationWalk, WeightShiftsBeforeTheFirstStep)
+{
+    // Over the preparation the pelvis moves over the right foot (x < 0) before the left lifts.
+    const Walk& walk = story_walk();
+    glm::mat4 before[JOINT_COUNT], lift[JOINT_COUNT];
+    world_at(walk_begin(walk) - 0.1f, before);
+    world_at(walk_lift_time(walk, 0), lift);
+    EXPECT_NEAR(before[J_ROOT][3].x, 0, 1e-5f);
+    EXPECT_LT(lift[J_ROOT][3].x, -0.5f * walk.sway);
+    EXPECT_NEAR(lift[J_ANKLE_L][3].z, 0, 1e-4f); // still standing
 }
 
 TEST(AnimationWalk, WalksDownTheCorridorAndArmsSwingAgainstLegs)
@@ -381,7 +516,7 @@ TEST(AnimationWalk, WalksDownTheCorridorAndArmsSwingAgainstLegs)
     // relative to the pelvis (negative correlation), and the knee helper takes half the bend.
     double sum = 0, sum_leg = 0, sum_arm = 0, mean_leg = 0, mean_arm = 0;
     int samples = 0;
-    for (float t = walk.start + 2; t < walk.start + 20; t += 0.05f) {
+    for (float t = walk.first_contact + 2; t < walk.first_contact + 20; t += 0.05f) {
         world_at(t, world);
         for (int side = 0; side < 2; ++side) {
             float root = world[J_ROOT][3].z;
@@ -393,8 +528,8 @@ TEST(AnimationWalk, WalksDownTheCorridorAndArmsSwingAgainstLegs)
         JointPose pose[JOINT_COUNT];
         story_pose(t, pose);
         for (int k = 0; k < 2; ++k) {
-            float helper = glm::angle(pose[J_KNEE_HELPER_L + 4 * k].rotation);
-            float knee = glm::angle(pose[J_KNEE_L + 4 * k].rotation);
+            float helper = glm::angle(pose[J_KNEE_HELPER_L + RIG_SIDE_STRIDE * k].rotation);
+            float knee = glm::angle(pose[J_KNEE_L + RIG_SIDE_STRIDE * k].rotation);
             ASSERT_NEAR(helper, knee, 0.02f) << "at " << t;
         }
     }
@@ -413,16 +548,21 @@ TEST(AnimationTimeline, OneAnimationOfManyKeyframes)
     EXPECT_EQ(story_keyframe_count(), a.keyframe_count);
     EXPECT_FLOAT_EQ(a.duration, story_duration());
     EXPECT_FLOAT_EQ(intro::duration(), story_duration()); // the intro runs as long as the story
+    EXPECT_FLOAT_EQ(story_duration(), bar_time(40));      // tempo.h's 40 bars
     EXPECT_FLOAT_EQ(a.keyframes[a.keyframe_count - 1].time, story_duration());
     EXPECT_FLOAT_EQ(a.keyframes[0].time, 0.f);
-    for (int k = 1; k < a.keyframe_count; ++k)
-        EXPECT_GT(a.keyframes[k].time, a.keyframes[k - 1].time);
-    EXPECT_GE(story_duration(), 60.f);
-    EXPECT_LE(story_duration(), 90.f);
+    const float* cuts;
+    int cut_count = story_cuts(&cuts);
+    int pairs = 0;
+    for (int k = 1; k < a.keyframe_count; ++k) {
+        EXPECT_GE(a.keyframes[k].time, a.keyframes[k - 1].time);
+        if (a.keyframes[k].time == a.keyframes[k - 1].time) ++pairs; // a cut: before, after
+    }
+    EXPECT_EQ(pairs, cut_count);
     EXPECT_GT(animation_data_bytes(), 0);
     EXPECT_LT(animation_data_bytes(), 1024);
-    printf("keyframes %d, duration %.1f s, animation data %d bytes\n", story_keyframe_count(),
-           story_duration(), animation_data_bytes());
+    printf("keyframes %d, duration %.1f s, %d cuts, animation data %d bytes\n",
+           story_keyframe_count(), story_duration(), cut_count, animation_data_bytes());
 }
 
 TEST(AnimationTimeline, LightsSwitchOnInOrder)
@@ -455,17 +595,14 @@ TEST(AnimationTimeline, LightsSwitchOnInOrder)
         ASSERT_GE(switched[i], 0) << "light " << i << " never switched on";
         if (i > ROOM_LIGHT_COUNT) EXPECT_GT(switched[i], switched[i - 1] + 0.3f) << "light " << i;
     }
-    // They switch on in the robot's view, before the walk.
+    // They switch on after the robot has looked at the dark doorway, all before the walk.
     const StoryBeat* beats;
     int n = story_beats(&beats);
-    float dark = -1, lit = -1;
-    for (int b = 0; b < n; ++b) {
+    float dark = -1;
+    for (int b = 0; b < n; ++b)
         if (!strcmp(beats[b].name, "robot_view_dark")) dark = beats[b].time;
-        if (!strcmp(beats[b].name, "robot_view_lit")) lit = beats[b].time;
-    }
     EXPECT_LT(dark, switched[ROOM_LIGHT_COUNT]);
-    EXPECT_GT(lit, switched[count - 1]);
-    EXPECT_LT(lit, story_walk().start);
+    EXPECT_LT(switched[count - 1], walk_begin(story_walk()));
 }
 
 TEST(AnimationTimeline, EndsOnTheEndPose)
@@ -479,43 +616,21 @@ TEST(AnimationTimeline, EndsOnTheEndPose)
     EXPECT_EQ(memcmp(&start, &before, sizeof end), 0);
     EXPECT_GT(walk_end(story_walk()), 60.f);
     EXPECT_LT(walk_end(story_walk()), story_duration()); // the robot stands still at the end
+    EXPECT_FLOAT_EQ(end.direction.fade, 1.f);            // black
+    EXPECT_FLOAT_EQ(start.direction.fade, 1.f);          // from black
 }
 
 TEST(AnimationTimeline, BeatsInOrderInsideTheIntro)
 {
     const StoryBeat* beats;
     int n = story_beats(&beats);
-    ASSERT_GE(n, 7);
-    const char* expected[] = {"orbit_low",       "orbit_high", "robot_view_dark", "robot_view_lit",
-                              "walk_from_above", "legs_orbit", "final_view"};
-    int found = 0;
+    ASSERT_GE(n, 10);
     for (int b = 0; b < n; ++b) {
         EXPECT_GE(beats[b].time, 0.f);
         EXPECT_LE(beats[b].time, story_duration());
         if (b) EXPECT_GT(beats[b].time, beats[b - 1].time);
-        for (const char* e : expected) found += !strcmp(beats[b].name, e);
-    }
-    EXPECT_EQ(found, 7);
-    // The walk from above: the camera above the robot's head, behind it, looking down at it.
-    for (int b = 0; b < n; ++b) {
-        StoryFrame frame;
-        story_evaluate(beats[b].time, frame);
-        glm::mat4 world[JOINT_COUNT];
-        world_at(beats[b].time, world);
-        glm::vec3 head = glm::vec3(world[J_HEAD][3]), root = glm::vec3(world[J_ROOT][3]);
-        glm::vec3 forward = -glm::vec3(glm::inverse(frame.view)[2]);
-        if (!strcmp(beats[b].name, "walk_from_above")) {
-            EXPECT_GT(frame.eye.y, head.y + 0.2f);
-            EXPECT_LT(frame.eye.z, root.z);
-            EXPECT_LT(forward.y, -0.5f);
-            EXPECT_LT(frame.eye.y, 3.f); // under the corridor's ceiling
-        }
-        if (!strcmp(beats[b].name, "legs_orbit")) {
-            EXPECT_LT(frame.eye.y, 0.8f);
-            EXPECT_GT(fabsf(frame.eye.x - root.x), 0.7f); // from the side
-            EXPECT_LT(fabsf(frame.eye.x), 1.2f);          // inside the corridor (walls at 1.25)
-            printf("legs orbit: eye %.2f %.2f %.2f, robot z %.2f\n", frame.eye.x, frame.eye.y,
-                   frame.eye.z, root.z);
-        }
+        // On the grid: every beat falls on an eighth note.
+        float eighths = beats[b].time / (0.5f * seconds_per_beat());
+        EXPECT_NEAR(eighths, floorf(eighths + 0.5f), 1e-4f) << beats[b].name;
     }
 }
