@@ -63,3 +63,20 @@
 #define U_PREFILTER_SAMPLES 1  // int
 #define U_PREFILTER_ENVIRONMENT_SIZE 2 // float
 #define U_BRDF_LUT_SAMPLES 0   // int
+
+// ---- the overlay: overlay.vert + overlay_text.frag / overlay.frag (src/render/overlay_pass.cpp)
+// Text and the robot's view frame over the tone-mapped picture. The font's geometry is shared
+// with its generator (src/content/font.h).
+#define LAYOUT_FONT_ADVANCE 6        // glyph units from one glyph to the next
+#define LAYOUT_FONT_UNITS 8          // a glyph's distance layer spans x -2..6, y -1..7 units
+#define LAYOUT_FONT_RANGE 2.0        // units a distance byte of 255 stands for
+#define LAYOUT_OVERLAY_TEXT_VEC4 10  // u_text: 40 glyph layers, four per vec4
+#define VARY_OVERLAY_LOCAL 0
+#define U_OVERLAY_RECT 0     // vec4: box position (NDC) of local (0, 0); NDC per local unit
+#define U_OVERLAY_EXTENT 1   // vec4: the quad in local units: x0 y0 x1 y1
+#define U_OVERLAY_STYLE 2    // vec4 (text): stroke half width, shadow, alpha, units per pixel
+#define U_OVERLAY_COLOR 3    // vec4 (text): rgb
+#define U_OVERLAY_TEXT 4     // vec4[LAYOUT_OVERLAY_TEXT_VEC4] (text): 4 .. 13
+#define U_OVERLAY_SCREEN 2   // vec4 (screen): hud, scan line height, flash, fade
+#define U_OVERLAY_PIXELS 3   // vec2 (screen): the box's size in pixels
+#define TEX_OVERLAY_FONT 0

@@ -7,6 +7,7 @@
 #include "precompute/ibl.h"
 #include "render/frame_targets.h"
 #include "render/loading_bar.h"
+#include "render/overlay_pass.h"
 #include "render/post_pass.h"
 #include "render/probe_pass.h"
 #include "render/scene_pass.h"
@@ -30,6 +31,7 @@ typedef void (*Pass)(const World& world, const FrameInputs& frame, FrameTargets&
 const Pass PASSES[] = {
     scene_pass, // the PBR scene into the HDR target
     post_pass,  // tone map into the caller's framebuffer
+    overlay_pass, // text, the robot's view frame, flashes and fades over it
 };
 
 // Each stage's share of the loading bar, in percent (roughly its time on a slow machine).
@@ -103,6 +105,7 @@ bool init(const Scene& the_scene, ProgressFn progress, void* user)
     // generate
     if (!precalc.begin(STAGE_TEXTURES)) return false;
     if (!scene_pass_init() || !post_pass_init() || !ibl_init()) return false;
+    if (!overlay_pass_init()) return false;
     if (!generate_textures(precalc)) return false;
     if (!precalc.begin(STAGE_MESHES)) return false;
     generate_meshes();

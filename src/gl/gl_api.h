@@ -17,6 +17,7 @@
 #define GL_FUNCTIONS(X)                                                                            \
     X(GetIntegerv, PFNGLGETINTEGERVPROC)                                                           \
     X(Enable, PFNGLENABLEPROC)                                                                     \
+    X(BlendFunc, PFNGLBLENDFUNCPROC)                                                               \
     X(Disable, PFNGLDISABLEPROC)                                                                   \
     X(Viewport, PFNGLVIEWPORTPROC)                                                                 \
     X(Scissor, PFNGLSCISSORPROC)                                                                   \

@@ -5,6 +5,19 @@
 #include "content/lights.h"
 #include <glm/glm.hpp>
 
+// ---- direction (issue 14): a line of text the overlay draws (src/render/overlay_pass) -------
+const int OVERLAY_TEXT_MAX = 8;    // lines per frame
+const int OVERLAY_TEXT_CHARS = 40; // == LAYOUT_OVERLAY_TEXT_VEC4 * 4 (shaders/layout.glsl)
+enum OverlayStyle { OVERLAY_STYLE_TITLE, OVERLAY_STYLE_CARD, OVERLAY_STYLE_HUD };
+struct OverlayText {
+    float x, y;   // where the first glyph's baseline starts, in the box: 0..1, y up
+    float height; // cap height as a share of the box's height
+    float alpha;
+    int style;  // OverlayStyle: colour and stroke weight
+    int length; // characters in `chars` (no terminator needed)
+    char chars[OVERLAY_TEXT_CHARS];
+};
+
 struct FrameInputs {
     // The camera.
     glm::vec3 eye;
@@ -26,6 +39,14 @@ struct FrameInputs {
     // ---- the look (issue 13: emission, exposure per space, ...): fields added here ----------
 
     // ---- direction (issue 14: fades, cards, the robot's view HUD, ...): fields added here ----
+    // Drawn over the tone-mapped picture (src/render/overlay_pass), in this order: the text,
+    // the robot's view frame, the flash, the fade.
+    float fade;     // 0: the picture .. 1: black
+    float flash;    // 0 .. 1: white added on a cut
+    float hud;      // 0 .. 1: the robot's view: a thin frame, a scan line, a crosshair
+    float hud_scan; // the scan line's height in the box: 0 bottom .. 1 top
+    int text_count; // lines of `text`
+    OverlayText text[OVERLAY_TEXT_MAX];
 
     // ---- music (issue 12: the song's position, ...): fields added here ----------------------
 };

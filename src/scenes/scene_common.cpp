@@ -34,6 +34,7 @@ void scene_set_lights(const float* intensity, FrameInputs& frame)
 
 void scene_from_story(const StoryFrame& story, FrameInputs& frame)
 {
+    frame = FrameInputs(); // what the story does not set stays off (the overlay, for one)
     frame.eye = story.eye;
     frame.view = story.view;
     frame.fov_y = story.fov_y;

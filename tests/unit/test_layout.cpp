@@ -134,6 +134,28 @@ TEST_F(Layout, FullScreenPrograms)
                     "sky uniforms");
 }
 
+TEST_F(Layout, OverlayPrograms)
+{
+    unsigned text = linked(gl_program(shader_overlay_vert, shader_overlay_text_frag));
+    unsigned screen = linked(gl_program(shader_overlay_vert, shader_overlay_frag));
+    ASSERT_TRUE(text && screen);
+    check_interface(q, text, GL_PROGRAM_OUTPUT, {{"out_color", FRAG_COLOR}}, "text outputs");
+    check_interface(q, text, GL_UNIFORM,
+                    {{"u_rect", U_OVERLAY_RECT},
+                     {"u_extent", U_OVERLAY_EXTENT},
+                     {"u_style", U_OVERLAY_STYLE},
+                     {"u_color", U_OVERLAY_COLOR},
+                     {"u_text[0]", U_OVERLAY_TEXT},
+                     {"u_font", TEX_OVERLAY_FONT}},
+                    "text uniforms");
+    check_interface(q, screen, GL_UNIFORM,
+                    {{"u_rect", U_OVERLAY_RECT},
+                     {"u_extent", U_OVERLAY_EXTENT},
+                     {"u_screen", U_OVERLAY_SCREEN},
+                     {"u_pixels", U_OVERLAY_PIXELS}},
+                    "screen uniforms");
+}
+
 TEST_F(Layout, IblPrograms)
 {
     unsigned irradiance = linked(gl_compute_program(shader_irradiance_comp));
