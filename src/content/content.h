@@ -136,8 +136,9 @@ struct Body {
 int lsystem_bodies(const char* symbols, Body* out, int capacity);
 
 // Builds the robot in bind pose (world space, standing on y = 0, facing +z, about 2 m tall) as
-// one skinned mesh: up to 3 joints per vertex, weights summing to one.
-void content_build_robot(Mesh& mesh);
+// one skinned mesh: up to 3 joints per vertex, weights summing to one. `body_starts`, if given,
+// receives each body's first vertex and, after the last body, the vertex count (for tests).
+void content_build_robot(Mesh& mesh, int* body_starts = 0);
 // (Where its eyes are: rig_eye(), animation/rig.h.)
 
 // ---- the room --------------------------------------------------------------------------------

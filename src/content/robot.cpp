@@ -1,6 +1,7 @@
 // The robot: an L-system (thesis 2.2, 3.6) lists the bodies; each body is a sweep (legs, knees,
-// arms, elbows, neck, torso) or a hand-made bevelled block (feet, hands, head, shoulders, hips,
-// pelvis) built around a joint of the rig, in bind pose, world space.
+// arms, elbows, neck, torso) or a hand-made bevelled block (feet, hands, head, visor, brow,
+// shoulders, hips, pelvis, the power unit on the back, knee plates) built around a joint of the
+// rig, in bind pose, world space.
 #include "content/content.h"
 #include "animation/rig.h"
 #include <math.h>
@@ -52,8 +53,8 @@ int lsystem_expand(const char* axiom, const LRule* rules, int rule_count, int st
 // Robot, Trunk, head (K), Arm, hand (M), finGers, Leg, Foot. Lower case: bodies (parts below).
 const char ROBOT_AXIOM[] = "R";
 const LRule ROBOT_RULES[] = {
-    {'R', "pT[L][|L]"}, {'T', "sc[A][|A]K"}, {'K', "nhv"},   {'A', "ouefM"},
-    {'M', "wqG"},       {'G', "ggg"},        {'L', "itkbF"}, {'F', "dy"},
+    {'R', "pT[L][|L]"}, {'T', "sc[A][|A]xK"}, {'K', "nhvj"},   {'A', "ouefM"},
+    {'M', "wqG"},       {'G', "ggg"},         {'L', "itkzbF"}, {'F', "dy"},
 };
 const int ROBOT_RULE_COUNT = sizeof ROBOT_RULES / sizeof ROBOT_RULES[0];
 
@@ -72,26 +73,32 @@ struct Part {
 #define NJ NO_JOINT
 // Laid out by hand, a part per line:
 // clang-format off
+// Proportions for presence: no body is thinner than a quarter of its width (the torso is as
+// deep as a man's, the limbs as thick as armour), a power unit on the back, a brow over the
+// visor, plates on the knees.
 static const Part parts[] = {
-    {'p', BODY_BLOCK, J_ROOT, MAT_ROBOT_PAINT, NJ, {0, 970, 0, 175, 90, 115, 85, 90, 25, 0}},
-    {'s', BODY_SWEEP, J_SPINE, MAT_ROBOT_METAL, NJ, {12, 35, 120, 80, 0, 0, 0, 6}},
-    {'c', BODY_SWEEP, J_CHEST, MAT_ROBOT_PAINT, NJ, {8, 40, 115, 73, 0, 0, 6, 6}},
+    {'p', BODY_BLOCK, J_ROOT, MAT_ROBOT_PAINT, NJ, {0, 970, 0, 170, 95, 135, 85, 90, 28, 0}},
+    {'s', BODY_SWEEP, J_SPINE, MAT_ROBOT_METAL, NJ, {12, 35, 115, 95, 0, 0, 0, 6}},
+    {'c', BODY_SWEEP, J_CHEST, MAT_ROBOT_PAINT, NJ, {8, 40, 112, 84, 0, 0, 6, 6}},
+    {'x', BODY_BLOCK, J_CHEST, MAT_ROBOT_METAL, NJ, {0, 1460, -200, 150, 170, 75, 90, 90, 25, 0}},
     {'n', BODY_SWEEP, J_NECK, MAT_ROBOT_METAL, NJ, {12, 30, 100, 100, 0, 0, 12, 5}},
-    {'h', BODY_BLOCK, J_HEAD, MAT_ROBOT_PAINT, NJ, {0, 1905, 0, 110, 95, 125, 80, 80, 30, 0}},
-    {'v', BODY_BLOCK, J_HEAD, MAT_ROBOT_EYE, NJ, {0, 1920, 118, 85, 28, 15, 100, 100, 8, 0}},
-    {'o', BODY_BLOCK, J_SHOULDER_L, MAT_ROBOT_PAINT, NJ, {260, 1685, 0, 80, 50, 80, 80, 80, 20, 0}},
+    {'h', BODY_BLOCK, J_HEAD, MAT_ROBOT_PAINT, NJ, {0, 1905, -5, 115, 95, 130, 82, 80, 30, 0}},
+    {'v', BODY_BLOCK, J_HEAD, MAT_ROBOT_EYE, NJ, {0, 1915, 114, 90, 30, 23, 100, 100, 8, 0}},
+    {'j', BODY_BLOCK, J_HEAD, MAT_ROBOT_PAINT, NJ, {0, 1965, 110, 100, 26, 38, 100, 100, 10, 0}},
+    {'o', BODY_BLOCK, J_SHOULDER_L, MAT_ROBOT_PAINT, NJ, {265, 1690, 0, 95, 60, 95, 85, 85, 22, 0}},
     {'u', BODY_SWEEP, J_SHOULDER_L, MAT_ROBOT_PAINT, J_SHOULDER_L, {12, 35, 100, 100, 260, 0, 17, 4}},
     {'e', BODY_SWEEP, J_ELBOW_HELPER_L, MAT_ROBOT_METAL, J_SHOULDER_L, {12, 30, 100, 100, 260, 0, 21, 5}},
     {'f', BODY_SWEEP, J_ELBOW_L, MAT_ROBOT_PAINT, J_SHOULDER_L, {12, 35, 100, 100, 260, 0, 26, 4}},
-    {'w', BODY_BLOCK, J_WRIST_L, MAT_ROBOT_RUBBER, NJ, {260, 995, 0, 22, 65, 45, 100, 100, 6, 0}},
-    {'q', BODY_BLOCK, J_WRIST_L, MAT_ROBOT_RUBBER, NJ, {243, 975, 50, 14, 35, 12, 100, 100, 4, 0}},
-    {'g', BODY_BLOCK, J_WRIST_L, MAT_ROBOT_RUBBER, NJ, {260, 895, -30, 17, 40, 11, 100, 100, 4, 30}},
-    {'i', BODY_BLOCK, J_HIP_L, MAT_ROBOT_METAL, NJ, {120, 930, 0, 70, 55, 70, 100, 100, 25, 0}},
+    {'w', BODY_BLOCK, J_WRIST_L, MAT_ROBOT_RUBBER, NJ, {260, 995, 0, 30, 62, 50, 100, 100, 8, 0}},
+    {'q', BODY_BLOCK, J_WRIST_L, MAT_ROBOT_RUBBER, NJ, {240, 975, 52, 16, 35, 14, 100, 100, 4, 0}},
+    {'g', BODY_BLOCK, J_WRIST_L, MAT_ROBOT_RUBBER, NJ, {260, 895, -30, 18, 40, 12, 100, 100, 4, 30}},
+    {'i', BODY_BLOCK, J_HIP_L, MAT_ROBOT_METAL, NJ, {120, 930, 0, 80, 60, 80, 100, 100, 28, 0}},
     {'t', BODY_SWEEP, J_HIP_L, MAT_ROBOT_PAINT, J_HIP_L, {12, 35, 100, 100, 120, 0, 30, 4}},
     {'k', BODY_SWEEP, J_KNEE_HELPER_L, MAT_ROBOT_METAL, J_HIP_L, {12, 30, 100, 100, 120, 0, 34, 5}},
+    {'z', BODY_BLOCK, J_KNEE_L, MAT_ROBOT_PAINT, NJ, {120, 540, 95, 62, 70, 28, 90, 100, 12, 0}},
     {'b', BODY_SWEEP, J_KNEE_L, MAT_ROBOT_PAINT, J_HIP_L, {12, 35, 100, 100, 120, 0, 39, 5}},
-    {'d', BODY_BLOCK, J_ANKLE_L, MAT_ROBOT_PAINT, NJ, {120, 60, 40, 65, 60, 120, 80, 75, 15, 0}},
-    {'y', BODY_BLOCK, J_ANKLE_L, MAT_ROBOT_RUBBER, NJ, {120, 30, 175, 60, 30, 30, 100, 100, 10, 0}},
+    {'d', BODY_BLOCK, J_ANKLE_L, MAT_ROBOT_PAINT, NJ, {120, 60, 45, 78, 60, 130, 85, 75, 18, 0}},
+    {'y', BODY_BLOCK, J_ANKLE_L, MAT_ROBOT_RUBBER, NJ, {120, 32, 190, 72, 32, 35, 100, 100, 10, 0}},
 };
 // clang-format on
 #undef NJ
@@ -100,14 +107,14 @@ static const int PART_COUNT = sizeof parts / sizeof parts[0];
 // Sweep profiles: {height cm, radius mm}. Open ends taper into the neighbouring body.
 static const unsigned char rings[][2] = {
     {104, 100}, {109, 112}, {114, 100}, {119, 112}, {124, 100}, {130, 108}, // s: bellows waist
-    {128, 150}, {134, 185}, {146, 215}, {162, 215}, {168, 195}, {173, 70},  // c: chest
+    {128, 150}, {134, 190}, {146, 215}, {162, 215}, {168, 190}, {173, 70},  // c: chest
     {169, 40},  {173, 50},  {177, 44},  {181, 50},  {185, 40},              // n: neck
-    {137, 42},  {140, 50},  {158, 55},  {164, 50},                          // u: upper arm
-    {129, 35},  {131, 52},  {135, 58},  {139, 52},  {141, 35},              // e: elbow
-    {107, 25},  {111, 44},  {128, 52},  {133, 45},                          // f: forearm
-    {57, 50},   {62, 70},   {82, 80},   {90, 72},                           // t: thigh
-    {46, 45},   {49, 70},   {53, 78},   {57, 70},   {60, 45},               // k: knee
-    {12, 40},   {16, 62},   {40, 70},   {48, 62},   {51, 50},               // b: shin
+    {137, 52},  {140, 62},  {158, 66},  {164, 60},                          // u: upper arm
+    {129, 45},  {131, 62},  {135, 68},  {139, 62},  {141, 45},              // e: elbow
+    {107, 42},  {111, 60},  {126, 66},  {133, 52},                          // f: forearm
+    {57, 62},   {62, 86},   {82, 96},   {90, 86},                           // t: thigh
+    {46, 58},   {49, 84},   {53, 92},   {57, 84},   {60, 58},               // k: knee
+    {12, 52},   {16, 80},   {38, 92},   {48, 80},   {51, 62},               // b: shin
 };
 
 int lsystem_bodies(const char* s, Body* out, int capacity)
@@ -159,7 +166,7 @@ static void skin(Vertex& v, const int* ids, const float* w)
 // Half the height of the bend region around the elbow and knee helpers, metres.
 static const float BEND_HALF = 0.07f;
 
-void content_build_robot(Mesh& mesh)
+void content_build_robot(Mesh& mesh, int* body_starts)
 {
     Joint joints[JOINT_COUNT];
     rig_bind_pose(joints);
@@ -180,6 +187,7 @@ void content_build_robot(Mesh& mesh)
         const Part& p = parts[body.part];
         const short* v = p.v;
         int first_vertex = mesh.vertex_count, first_index = mesh.index_count;
+        if (body_starts) body_starts[bi] = first_vertex;
         if (p.kind == BODY_SWEEP) {
             float heights[8], radii[8];
             for (int r = 0; r < v[7]; ++r) {
@@ -221,6 +229,7 @@ void content_build_robot(Mesh& mesh)
                 mesh.indices[i + 2] = t;
             }
     }
+    if (body_starts) body_starts[body_count] = mesh.vertex_count;
 }
 
 int robot_table_bytes()

@@ -181,33 +181,90 @@ void gen_brick(Planes& p)
     }
 }
 
-// ---- robot: no normal map; the stripe u >= ROBOT_STRIPE_U holds the chamfer colour ------------
+// ---- robot: no normal map; the stripe u >= ROBOT_STRIPE_U holds the chamfer ----------------------
+// Every face of a robot body maps the whole texture once (main faces u in [0, stripe), chamfers
+// the stripe), v running up the face: so the face's edges are where u or v near its ends, the
+// bottom where v is low. Paint chips there to bare steel (a rim of dark primer around each chip)
+// and on the chamfers, which are mostly worn to bright metal that catches the light; grime
+// settles low on a face and runs down it in streaks.
 struct RobotLook {
     float r, g, b, metal, rough;      // main faces
-    float sr, sg, sb, smetal, srough; // chamfer stripe
+    float er, eg, eb, emetal, erough; // what wear lays bare (and the chamfers)
+    float wear, grime;                // how much of each
 };
-const RobotLook robot_looks[4] = {
-    {0.78f, 0.42f, 0.06f, 0.05f, 0.42f, 0.035f, 0.035f, 0.04f, 0.4f,
-     0.3f}, // paint: orange, dark chamfers
-    {0.90f, 0.90f, 0.92f, 1.0f, 0.16f, 1.0f, 0.76f, 0.34f, 1.0f, 0.28f}, // steel, brass chamfers
-    {0.04f, 0.04f, 0.045f, 0.0f, 0.88f, 0.3f, 0.3f, 0.32f, 0.6f, 0.45f}, // rubber, grey chamfers
-    {0.35f, 0.95f, 1.0f, 0.0f, 0.08f, 0.05f, 0.05f, 0.06f, 0.8f, 0.2f},  // visor, dark rim
+const RobotLook robot_looks[3] = {
+    {0.80f, 0.35f, 0.045f, 0.0f, 0.42f, 0.62f, 0.61f, 0.60f, 1.0f, 0.26f, 1.0f,
+     1.0f},                                                                          // paint, steel
+    {0.82f, 0.83f, 0.85f, 1.0f, 0.2f, 0.95f, 0.70f, 0.32f, 1.0f, 0.24f, 0.6f, 0.6f}, // steel, brass
+    {0.045f, 0.045f, 0.05f, 0.0f, 0.85f, 0.2f, 0.2f, 0.21f, 0.0f, 0.55f, 0.3f,
+     -0.6f}, // rubber, dust
 };
 
 void gen_robot(Planes& p, int look)
 {
     const RobotLook& l = robot_looks[look];
-    const int stripe = (int)(ROBOT_STRIPE_U * N);
+    const float stripe = ROBOT_STRIPE_U;
     for (int y = 0; y < N; ++y)
         for (int x = 0; x < N; ++x) {
             int i = y * N + x;
-            float n = fbm(x, y * 0.25f, 16, 3, 40 + look); // streaks along v (brushed, runs)
-            float s = x >= stripe ? 1.f : 0.f;
-            float shade = 0.92f + 0.16f * n;
-            set_rgb(p, i, (l.r + (l.sr - l.r) * s) * shade, (l.g + (l.sg - l.g) * s) * shade,
-                    (l.b + (l.sb - l.b) * s) * shade);
-            p.metal[i] = l.metal + (l.smetal - l.metal) * s;
-            p.rough[i] = (l.rough + (l.srough - l.rough) * s) * (0.85f + 0.3f * n);
+            float u = (x + 0.5f) / N, v = (y + 0.5f) / N;
+            bool chamfer = u >= stripe;
+            float fu = chamfer ? (u - stripe) / (1 - stripe) : u / stripe;
+            float edge = glm::min(glm::min(fu, 1 - fu), glm::min(v, 1 - v));
+            if (chamfer) edge = 0;
+            float chips = fbm(x, y, 32, 3, 40 + look), fine = fbm(x, y, 64, 2, 44 + look);
+            // Streaks down the face: noise stretched along v.
+            float streak = value_noise(x, y * 0.125f, 64, 48 + look);
+            // Worn where chips meet an edge, rarely inside a face, mostly on a chamfer.
+            float near_edge = 1 - smooth01(edge / 0.05f);
+            float reach = chamfer ? 0.4f : 0.2f * near_edge;
+            float bare = l.wear * smooth01((chips - 0.72f + reach) / 0.02f);
+            float primer = l.wear * smooth01((chips - 0.70f + reach) / 0.02f) - bare;
+            float grime =
+                l.grime * glm::clamp(0.3f * (1 - v) * (1 - v) +
+                                         0.22f * smooth01((streak - 0.55f) / 0.3f) * (1.1f - v),
+                                     -1.f, 1.f);
+            float shade = 0.9f + 0.2f * fine;
+            glm::vec3 paint = glm::vec3(l.r, l.g, l.b) * shade;
+            glm::vec3 metal = glm::vec3(l.er, l.eg, l.eb) * (0.92f + 0.16f * fine);
+            glm::vec3 c = glm::mix(paint, glm::vec3(0.3f, 0.1f, 0.05f), primer * 0.6f);
+            c = glm::mix(c, metal, bare);
+            // Grime darkens (dust on rubber, negative grime, lightens).
+            c = grime > 0 ? c * (1 - 0.6f * grime)
+                          : glm::mix(c, glm::vec3(0.16f, 0.15f, 0.14f), -grime);
+            set_rgb(p, i, c.r, c.g, c.b);
+            p.metal[i] = glm::mix(l.metal, l.emetal, bare) * (1 - 0.5f * fabsf(grime));
+            p.rough[i] =
+                glm::mix(l.rough, l.erough, bare) * (0.9f + 0.2f * fine) + 0.3f * fabsf(grime);
+            p.height[i] = 0.5f;
+        }
+    Rng rng;
+    rng_seed(rng, 80 + look);
+    scratches(p.rough, rng, 90, 40, -0.2f, 0);
+}
+
+// The visor: dark glass, a lit strip across the middle where the optics are, scan rows across
+// it; a dark metal rim on its bevels.
+void gen_visor(Planes& p)
+{
+    const float stripe = ROBOT_STRIPE_U;
+    for (int y = 0; y < N; ++y)
+        for (int x = 0; x < N; ++x) {
+            int i = y * N + x;
+            float u = (x + 0.5f) / N, v = (y + 0.5f) / N;
+            if (u >= stripe) { // the rim
+                set_rgb(p, i, 0.06f, 0.06f, 0.065f);
+                p.metal[i] = 0.9f, p.rough[i] = 0.3f, p.height[i] = 0.5f;
+                continue;
+            }
+            float fu = u / stripe;
+            float across = 1 - smooth01((fabsf(v - 0.5f) - 0.1f) / 0.05f);
+            float along = smooth01(fu / 0.08f) * smooth01((1 - fu) / 0.08f);
+            float rows = 0.75f + 0.25f * (((y >> 2) & 1) ? 1.f : 0.f);
+            float lit = across * along * rows * (0.8f + 0.2f * fbm(x, y, 8, 2, 90));
+            set_rgb(p, i, 0.012f + 0.3f * lit, 0.025f + 0.93f * lit, 0.03f + 0.97f * lit);
+            p.metal[i] = 0;
+            p.rough[i] = 0.05f + 0.15f * lit;
             p.height[i] = 0.5f;
         }
 }
@@ -343,7 +400,7 @@ void content_generate_texture(int material, unsigned char* albedo, unsigned char
     case MAT_ROBOT_PAINT: gen_robot(p, 0); break;
     case MAT_ROBOT_METAL: gen_robot(p, 1); break;
     case MAT_ROBOT_RUBBER: gen_robot(p, 2); break;
-    case MAT_ROBOT_EYE: gen_robot(p, 3); break;
+    case MAT_ROBOT_EYE: gen_visor(p); break;
     case MAT_CRATE: gen_crate(p); break;
     case MAT_PIPE: gen_pipe(p); break;
     case MAT_FRAME: gen_frame(p); break;

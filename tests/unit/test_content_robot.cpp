@@ -62,17 +62,17 @@ TEST(ContentLSystem, RobotExpansionByStep)
 {
     EXPECT_EQ(expand_robot(0), "R");
     EXPECT_EQ(expand_robot(1), "pT[L][|L]");
-    EXPECT_EQ(expand_robot(2), "psc[A][|A]K[itkbF][|itkbF]");
-    EXPECT_EQ(expand_robot(3), "psc[ouefM][|ouefM]nhv[itkbdy][|itkbdy]");
-    EXPECT_EQ(expand_robot(4), "psc[ouefwqG][|ouefwqG]nhv[itkbdy][|itkbdy]");
-    EXPECT_EQ(expand_robot(5), "psc[ouefwqggg][|ouefwqggg]nhv[itkbdy][|itkbdy]");
+    EXPECT_EQ(expand_robot(2), "psc[A][|A]xK[itkzbF][|itkzbF]");
+    EXPECT_EQ(expand_robot(3), "psc[ouefM][|ouefM]xnhvj[itkzbdy][|itkzbdy]");
+    EXPECT_EQ(expand_robot(4), "psc[ouefwqG][|ouefwqG]xnhvj[itkzbdy][|itkzbdy]");
+    EXPECT_EQ(expand_robot(5), "psc[ouefwqggg][|ouefwqggg]xnhvj[itkzbdy][|itkzbdy]");
     EXPECT_EQ(expand_robot(6), expand_robot(5)); // only terminals left
     EXPECT_EQ(ROBOT_LSYSTEM_STEPS, 5);
 }
 
 TEST(ContentLSystem, BodyListCounts)
 {
-    const int expected[6] = {0, 1, 11, 26, 30, 36};
+    const int expected[6] = {0, 1, 14, 30, 34, 40};
     for (int steps = 0; steps <= 5; ++steps) {
         Body bodies[64];
         EXPECT_EQ(lsystem_bodies(expand_robot(steps).c_str(), bodies, 64), expected[steps])
@@ -94,8 +94,8 @@ TEST(ContentLSystem, BodyListCounts)
     }
     EXPECT_EQ(sweeps,
               15); // waist, chest, neck; per side: upper arm, elbow, forearm, thigh, knee, shin
-    EXPECT_EQ(n - sweeps, 21);
-    EXPECT_EQ(right, 15);  // 9 arm + 6 leg bodies on the right side
+    EXPECT_EQ(n - sweeps, 25);
+    EXPECT_EQ(right, 16);  // 9 arm + 7 leg bodies on the right side
     EXPECT_EQ(fingers, 4); // fingers 1 and 2 of each hand (finger 0 has index 0)
     EXPECT_EQ(finger_index_sum, 2 * (1 + 2));
     // Every joint of the rig except the camera's has at least one body.
@@ -162,6 +162,62 @@ TEST(ContentRobot, AboutTwoMetresTallStandingOnTheFloor)
     EXPECT_GT(eye.z, visor_front);
     EXPECT_LT(eye.z, visor_front + 0.05f);
     EXPECT_GT(eye.y, 1.8f);
+}
+
+TEST(ContentRobot, BodiesHaveDepth)
+{
+    // No cardboard from the side: each body's thinnest extent (bind pose, axis-aligned) is at
+    // least a quarter of its widest.
+    MeshHolder h;
+    int starts[65];
+    content_build_robot(h.m, starts);
+    Body bodies[64];
+    int n = lsystem_bodies(expand_robot(ROBOT_LSYSTEM_STEPS).c_str(), bodies, 64);
+    ASSERT_EQ(starts[n], h.m.vertex_count);
+    float thinnest = 1;
+    for (int b = 0; b < n; ++b) {
+        glm::vec3 lo(1e9f), hi(-1e9f);
+        for (int i = starts[b]; i < starts[b + 1]; ++i) {
+            lo = glm::min(lo, h.m.vertices[i].position);
+            hi = glm::max(hi, h.m.vertices[i].position);
+        }
+        glm::vec3 size = hi - lo;
+        float ratio = fminf(size.x, fminf(size.y, size.z)) / fmaxf(size.x, fmaxf(size.y, size.z));
+        thinnest = fminf(thinnest, ratio);
+        EXPECT_GE(ratio, 0.25f) << "body " << b << " (part " << (int)bodies[b].part
+                                << "): " << size.x << " x " << size.y << " x " << size.z << " m";
+    }
+    printf("thinnest body: %.0f %% of its widest\n", thinnest * 100);
+}
+
+TEST(ContentRobot, ChamfersFaceOutward)
+{
+    // The chamfer faces (texture u in the stripe) have unit normals pointing away from their
+    // body's middle, turned off the neighbouring main faces: they are the edges that catch
+    // the light (their material is the worn metal, see ContentTexture).
+    MeshHolder h;
+    int starts[65];
+    content_build_robot(h.m, starts);
+    Body bodies[64];
+    int n = lsystem_bodies(expand_robot(ROBOT_LSYSTEM_STEPS).c_str(), bodies, 64);
+    int chamfers = 0;
+    for (int b = 0; b < n; ++b) {
+        glm::vec3 lo(1e9f), hi(-1e9f);
+        for (int i = starts[b]; i < starts[b + 1]; ++i) {
+            lo = glm::min(lo, h.m.vertices[i].position);
+            hi = glm::max(hi, h.m.vertices[i].position);
+        }
+        glm::vec3 middle = 0.5f * (lo + hi);
+        for (int i = starts[b]; i < starts[b + 1]; ++i) {
+            const Vertex& v = h.m.vertices[i];
+            if (v.uv.x < ROBOT_STRIPE_U + 1e-4f) continue;
+            ++chamfers;
+            glm::vec3 out = v.position - middle;
+            if (bodies[b].kind == BODY_SWEEP) out.y = 0; // from the sweep's axis
+            EXPECT_GT(glm::dot(v.normal, out), 0.f) << "body " << b << " vertex " << i;
+        }
+    }
+    EXPECT_GT(chamfers, 500);
 }
 
 TEST(ContentRobot, SymmetricLeftRight)
@@ -314,7 +370,7 @@ TEST(ContentInfo, Counts)
     ContentInfo info = content_info();
     EXPECT_EQ(info.textures, MATERIAL_COUNT);
     EXPECT_EQ(info.meshes, 2);
-    EXPECT_EQ(info.bodies, 36);
+    EXPECT_EQ(info.bodies, 40);
     EXPECT_EQ(info.lsystem_symbols, (int)expand_robot(ROBOT_LSYSTEM_STEPS).size());
     EXPECT_EQ(info.joints, J_CAMERA_PIVOT); // every joint but the camera's skins something
     EXPECT_GT(info.triangles, 2000);

@@ -1,7 +1,9 @@
 // Content: texture statistics that catch a broken generator, and the PRNG.
 #include "content/content.h"
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <string.h>
+#include <vector>
 
 namespace {
 
@@ -154,10 +156,32 @@ TEST(ContentTexture, BrickMortarFractionAndPits)
     EXPECT_GT(hi - lo, 10);
 }
 
+// Medians of a map channel over a region of texels (x0..x1, y0..y1 exclusive).
+int median(const unsigned char* map, int channel, int x0, int x1, int y0, int y1)
+{
+    std::vector<int> v;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) v.push_back(map[4 * (y * N + x) + channel]);
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+float mean_luminance(const unsigned char* albedo, int x0, int x1, int y0, int y1)
+{
+    double sum = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const unsigned char* a = albedo + 4 * (y * N + x);
+            sum += 0.2126 * a[0] + 0.7152 * a[1] + 0.0722 * a[2];
+        }
+    return float(sum / ((x1 - x0) * (y1 - y0)));
+}
+
 TEST(ContentTexture, RobotMaterialsHaveFlatNormalsAndDifferentPbr)
 {
     int metal[3], rough[3];
     const int mats[3] = {MAT_ROBOT_PAINT, MAT_ROBOT_METAL, MAT_ROBOT_RUBBER};
+    const int stripe = int(ROBOT_STRIPE_U * N) + 1;
     for (int k = 0; k < 3; ++k) {
         Maps m(mats[k]);
         for (int i = 0; i < N * N; ++i) {
@@ -165,20 +189,75 @@ TEST(ContentTexture, RobotMaterialsHaveFlatNormalsAndDifferentPbr)
             ASSERT_EQ(m.normal[4 * i + 1], 128);
             ASSERT_EQ(m.normal[4 * i + 2], 255);
         }
-        int centre = 4 * ((N / 2) * N + N / 4); // main face region
-        metal[k] = m.surface[centre];
-        rough[k] = m.surface[centre + 1];
+        // The middle of a main face.
+        metal[k] = median(m.surface, 0, N / 4, N / 2, N / 4, 3 * N / 4);
+        rough[k] = median(m.surface, 1, N / 4, N / 2, N / 4, 3 * N / 4);
         // The chamfer stripe has its own colour.
-        int stripe = 4 * ((N / 2) * N + N - 8);
         int diff = 0;
         for (int c = 0; c < 3; ++c)
-            diff += abs((int)m.albedo[centre + c] - (int)m.albedo[stripe + c]);
+            diff += abs(median(m.albedo, c, N / 4, N / 2, N / 4, 3 * N / 4) -
+                        median(m.albedo, c, stripe, N, N / 4, 3 * N / 4));
         EXPECT_GT(diff, 60) << k;
     }
     EXPECT_GT(metal[1], 240);      // steel: metallic
     EXPECT_LT(metal[0], 40);       // paint: dielectric
     EXPECT_LT(rough[1], rough[0]); // polished < paint < rubber
     EXPECT_LT(rough[0], rough[2]);
+}
+
+TEST(ContentTexture, RobotChamfersAreWornBrightEdgesNotOutlines)
+{
+    // The chamfers catch the light: worn metal, lighter and smoother than the face beside it
+    // (paint: bare steel; rubber: worn grey), not a dark line.
+    const int stripe = int(ROBOT_STRIPE_U * N) + 1;
+    for (int material : {MAT_ROBOT_PAINT, MAT_ROBOT_RUBBER}) {
+        Maps m(material);
+        float face = mean_luminance(m.albedo, N / 8, 3 * N / 4, N / 8, 7 * N / 8);
+        float chamfer = mean_luminance(m.albedo, stripe, N, N / 8, 7 * N / 8);
+        EXPECT_GT(chamfer, face + 10) << material;
+        EXPECT_LT(median(m.surface, 1, stripe, N, 0, N),
+                  median(m.surface, 1, N / 8, 3 * N / 4, 0, N))
+            << material;
+    }
+    Maps paint(MAT_ROBOT_PAINT);
+    EXPECT_GT(median(paint.surface, 0, stripe, N, 0, N), 200); // bare steel, metallic
+}
+
+TEST(ContentTexture, RobotPaintWearsAtEdgesAndGrimesLow)
+{
+    // Paint chips to bare metal where faces meet (near the face's u and v ends) more than in
+    // the middle of a face; grime settles low (small v) and darkens it.
+    Maps m(MAT_ROBOT_PAINT);
+    const int main_end = int(ROBOT_STRIPE_U * N);
+    int edge_bare = 0, edge_total = 0, inner_bare = 0, inner_total = 0;
+    for (int y = 0; y < N; ++y)
+        for (int x = 0; x < main_end; ++x) {
+            float fu = (x + 0.5f) / main_end, fv = (y + 0.5f) / N;
+            float e = fminf(fminf(fu, 1 - fu), fminf(fv, 1 - fv));
+            bool bare = m.surface[4 * (y * N + x)] > 128;
+            if (e < 0.025f) edge_bare += bare, ++edge_total;
+            if (e > 0.2f) inner_bare += bare, ++inner_total;
+        }
+    float edge = float(edge_bare) / edge_total, inner = float(inner_bare) / inner_total;
+    EXPECT_GT(edge, 0.05f);
+    EXPECT_GT(edge, 4 * inner);
+    float low = mean_luminance(m.albedo, 0, main_end, N / 40, N / 8);
+    float high = mean_luminance(m.albedo, 0, main_end, 5 * N / 8, 7 * N / 8);
+    EXPECT_LT(low, high - 5);
+    printf("paint: bare at edges %.0f %%, inside %.1f %%; luminance low %.0f, high %.0f\n",
+           edge * 100, inner * 100, low, high);
+}
+
+TEST(ContentTexture, VisorIsDarkGlassWithALitStrip)
+{
+    Maps m(MAT_ROBOT_EYE);
+    const int main_end = int(ROBOT_STRIPE_U * N);
+    float strip =
+        mean_luminance(m.albedo, main_end / 4, 3 * main_end / 4, 15 * N / 32, 17 * N / 32);
+    float glass = mean_luminance(m.albedo, main_end / 4, 3 * main_end / 4, N / 16, N / 4);
+    EXPECT_GT(strip, 150);
+    EXPECT_LT(glass, 60);                                       // sRGB bytes: about 0.04 linear
+    EXPECT_LT(median(m.surface, 1, 0, main_end, 0, N / 4), 30); // glossy
 }
 
 TEST(ContentTexture, AllMapsOpaque)
