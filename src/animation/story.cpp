@@ -224,9 +224,9 @@ void story_direction(float time, StoryDirection& d)
         float f = smooth((time - fade_at) / fade_length);
         d.fade = fade == STORY_EVENT_FADE_IN ? 1 - f : f;
     }
-    // The flash: 85 % white at the cut, gone half a beat later.
+    // The flash: 60 % white at the cut, gone half a beat later.
     float since_flash = (time - flash_at) / (0.5f * beat);
-    d.flash = since_flash < 1 ? 0.85f * (1 - since_flash) * (1 - since_flash) : 0;
+    d.flash = since_flash < 1 ? 0.6f * (1 - since_flash) * (1 - since_flash) : 0;
     d.hud = d.view == STORY_VIEW_EYES ? smooth(d.view_since / beat) : 0;
     d.card = shown;
     d.card_alpha = card != STORY_CARD_NONE ? smooth((time - card_at) / beat)

@@ -73,7 +73,7 @@ void credits_card(FrameInputs& frame, float alpha)
     add_line(frame, OVERLAY_STYLE_TITLE, x, 0.66f, 0.08f, alpha).text(story_title());
     const char* const(*credits)[2];
     int count = story_credits(&credits);
-    const float height = 0.034f, spacing = 0.07f;
+    const float height = 0.032f, spacing = 0.066f;
     const int column = 10; // where the names start
     for (int i = 0; i <= count; ++i) {
         Line l = add_line(frame, OVERLAY_STYLE_CARD, x, 0.52f - spacing * i - (i == count) * 0.03f,

@@ -313,6 +313,15 @@ TEST(DirectionBeats, EveryBeatIsWhereTheRigSaysItIs)
                 EXPECT_EQ(just_before.story.direction.view, STORY_VIEW_EYES);
                 EXPECT_LT(pitch, -40.f);
             }
+        } else if (name == "weight_shift") {
+            // Both feet down, the pelvis over the right foot before the left one lifts.
+            bool left, right;
+            walk_ankle_target(walk, 0, t, &left);
+            walk_ankle_target(walk, 1, t, &right);
+            EXPECT_TRUE(left && right);
+            EXPECT_LT(root.x, -0.25f * walk.sway);
+            EXPECT_LT(t, walk_lift_time(walk, 0));
+            EXPECT_GT(t, walk_begin(walk));
         } else if (name == "first_step") {
             EXPECT_FLOAT_EQ(walk_contact_time(walk, 0), t);
             bool before, after;

@@ -7,9 +7,9 @@ set_tests_properties(wine_cleanup PROPERTIES FIXTURES_CLEANUP wine)
 add_test(NAME wine_end_to_end COMMAND ${HOST_PYTHON} ${T}/wine/wine_e2e.py ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/intro.exe ${CMAKE_BINARY_DIR}/intro-test.exe ${CMAKE_BINARY_DIR}/intro-fallback.exe)
 add_test(NAME wine_pixels COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py ${CMAKE_BINARY_DIR}
-    ${CMAKE_BINARY_DIR}/intro-test.exe 14.000 640x360 46.000 640x360)
+    ${CMAKE_BINARY_DIR}/intro-test.exe 14.000 640x360 76.000 640x360)
 add_test(NAME wine_packed_captures_identical COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py --identical
     ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/intro-test.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe
-    14.000 640x360 46.000 640x360)
+    14.000 640x360 76.000 640x360)
 set(WINE_TESTS wine_end_to_end wine_pixels wine_packed_captures_identical)
 set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 600)
