@@ -290,11 +290,16 @@ TEST(DirectionBeats, EveryBeatIsWhereTheRigSaysItIs)
                 EXPECT_GT(soon.story.light_intensity[ROOM_LIGHT_COUNT], 0.f);
             }
         } else if (name == "doorway_push") {
+            // Pushing in towards the doorway, looking through its opening.
             EXPECT_NE(d.view, STORY_VIEW_EYES);
-            EXPECT_LT(fabsf(s.eye.z - ROOM_HALF), 0.3f); // in the doorway
-            EXPECT_LT(fabsf(s.eye.x), CORRIDOR_HALF_W - 0.3f);
-            EXPECT_GT(soon.story.eye.z, s.eye.z + 0.1f); // pushing through it
+            EXPECT_GT(ROOM_HALF - s.eye.z, 0.5f);
+            EXPECT_LT(ROOM_HALF - s.eye.z, 3.f);
+            EXPECT_GT(soon.story.eye.z, s.eye.z + 0.1f);
             EXPECT_GT(forward.z, 0.95f);
+            glm::vec3 through = s.eye + forward * ((ROOM_HALF - s.eye.z) / forward.z);
+            EXPECT_LT(fabsf(through.x), CORRIDOR_HALF_W - 0.3f);
+            EXPECT_GT(through.y, 0.3f);
+            EXPECT_LT(through.y, CORRIDOR_H - 0.4f);
         } else if (name == "tilt_start" || name == "tilt_end") {
             // The robot's gaze (its eyes' camera) level and still at the start, pitched down
             // and still at the end.
