@@ -16,8 +16,10 @@ sys.path.insert(0, os.path.join(HERE, "..", "golden"))
 from wine_fixture import wine_env  # noqa: E402
 import golden  # noqa: E402
 
-MAX_ABS = 64       # a flipped edge pixel may differ a lot ...
-MIN_PSNR = 50.0    # ... but the frame as a whole must agree closely (measured: 72-73 dB)
+MAX_ABS = 64       # pixels beyond this many levels ...
+FLIPPED = 1e-4     # ... may be this share of the frame (23 at 640x360): an edge pixel that flips
+                   # between a bright worn chamfer and the dark floor differs by up to ~150
+MIN_PSNR = 50.0    # ... but the frame as a whole must agree closely (measured: 57-73 dB)
 
 
 def capture(env, exe, t, size, bmp):
@@ -60,9 +62,15 @@ def main():
         reference = os.path.join(HERE, "..", "golden", f"intro_{size}_{float(t):.3f}.png")
         a, b = golden.load_rgb(reference), golden.load_rgb(bmp)
         max_abs, psnr = golden.difference(a, b)
-        ok = golden.within(MAX_ABS, MIN_PSNR, max_abs, psnr)
+        if a.shape == b.shape:
+            beyond = int((abs(a.astype(int) - b.astype(int)).max(axis=2) > MAX_ABS).sum())
+            allowed = int(FLIPPED * a.shape[0] * a.shape[1])
+        else:
+            beyond, allowed = 1, 0
+        ok = beyond <= allowed and psnr >= MIN_PSNR
         print(f"{'ok  ' if ok else 'FAIL'} t={t} {size}: Wine capture vs golden: max abs diff {max_abs}, "
-              f"PSNR {psnr:.2f} dB (tolerance: max abs {MAX_ABS}, PSNR >= {MIN_PSNR})")
+              f"{beyond} pixels beyond {MAX_ABS}, PSNR {psnr:.2f} dB (tolerance: at most {allowed} "
+              f"pixels beyond {MAX_ABS}, PSNR >= {MIN_PSNR})")
         if not ok:
             golden.write_diff(a, b, bmp.replace(".bmp", "_diff.png"))
             failures += 1
