@@ -203,6 +203,7 @@ void story_direction(float time, StoryDirection& d)
     float t = 0, view_at = 0, flash_at = -1e9f, fade_at = 0, fade_length = 0, card_at = 0,
           card_off = -1;
     int fade = -1, card = STORY_CARD_NONE, shown = STORY_CARD_NONE;
+    float visor_from = 0, visor_to = 0, visor_at = 0;
     for (int e = 0; e < EVENT_COUNT; ++e) {
         const unsigned char* x = story_events + 3 * e;
         t += x[0] * ANIM_TIME_UNIT;
@@ -215,6 +216,10 @@ void story_direction(float time, StoryDirection& d)
                 shown = card = x[2], card_at = t;
             else
                 card = STORY_CARD_NONE, card_off = t;
+            break;
+        case STORY_EVENT_VISOR:
+            visor_from += (visor_to - visor_from) * smooth((t - visor_at) / (BEATS_PER_BAR * beat));
+            visor_to = x[2] * 0.01f, visor_at = t;
             break;
         default: fade = x[1], fade_at = t, fade_length = x[2] * ANIM_TIME_UNIT; break;
         }
@@ -232,6 +237,8 @@ void story_direction(float time, StoryDirection& d)
     d.card_alpha = card != STORY_CARD_NONE ? smooth((time - card_at) / beat)
                                            : 1 - smooth((time - card_off) / beat);
     if (shown == STORY_CARD_NONE) d.card_alpha = 0;
+    d.visor =
+        visor_from + (visor_to - visor_from) * smooth((time - visor_at) / (BEATS_PER_BAR * beat));
 }
 
 void story_evaluate(float time, StoryFrame& frame)

@@ -24,7 +24,8 @@ enum StoryEventKind {
     STORY_EVENT_FLASH,
     STORY_EVENT_FADE_IN,
     STORY_EVENT_FADE_OUT,
-    STORY_EVENT_CARD
+    STORY_EVENT_CARD,
+    STORY_EVENT_VISOR
 };
 
 // What the direction does at an instant (the overlay draws it, src/render/overlay_pass).
@@ -36,6 +37,7 @@ struct StoryDirection {
     float hud;        // 0 .. 1: the robot's view overlay, booting in over a beat
     int card;         // StoryCard shown (fading in or out)
     float card_alpha; // 0 .. 1
+    float visor;      // 0 .. 1: how much the robot's visor glows (for the look's emission)
 };
 
 struct StoryFrame {

@@ -107,6 +107,9 @@ class Mistakes(unittest.TestCase):
     def test_same_component_twice_at_one_instant(self):
         self.check(HEAD + KEY + "0 key\n    camera_pivot yaw 3\n", 7, 1, "a jump is a `cut`")
 
+    def test_visor_percentage(self):
+        self.check(HEAD + KEY + "1 visor 150\n", 6, 9, "a percentage")
+
     def test_fade_length(self):
         self.check(HEAD + KEY + "1 fade in 0\n", 6, 11, "a fade lasts")
 

@@ -392,6 +392,22 @@ TEST(DirectionText, TheFontDrawsEveryCharacterOfTheCards)
     for (int i = 0; i < size * size; ++i) ASSERT_EQ(distances[i], 255);
 }
 
+TEST(DirectionStory, TheVisorLightsUpBeforeTheCutIntoTheEyes)
+{
+    // Dim while the camera circles; full by the time it pushes in to the visor (bar 9.5).
+    StoryDirection d;
+    story_direction(bar_time(4), d);
+    EXPECT_NEAR(d.visor, 0.3f, 1e-4f);
+    story_direction(bar_time(9, 2), d);
+    EXPECT_NEAR(d.visor, 1.f, 1e-4f);
+    float previous = 0;
+    for (float t = 0; t < story_duration(); t += 0.1f) {
+        story_direction(t, d);
+        EXPECT_GE(d.visor, previous - 1e-5f) << "at " << t; // it only brightens
+        previous = d.visor;
+    }
+}
+
 TEST(DirectionStory, FadesInFromBlackAndOutToBlack)
 {
     StoryDirection d;

@@ -28,6 +28,7 @@ is an eighth note. WHAT, several per line in any order:
     flash                         a white flash that fades over a beat
     fade in|out BEATS             from black / to black over BEATS beats
     card title|credits|none       a text card fades in (or the shown one fades out) over a beat
+    visor PERCENT                 the visor's glow goes to PERCENT (0-100) over a bar
     beat NAME                     a named instant (`intro-headless info`, the goldens, the tests)
 
 JOINT is a joint of src/animation/rig.h in lower case without the J_ (head, camera_pivot);
@@ -252,6 +253,11 @@ def parse(text):
                 if arg not in CARDS:
                     raise StoryError(number, ac, "unknown card '%s' (one of %s)" % (arg, " ".join(CARDS)))
                 story.events.append(Event(eighths, "card", arg, number))
+            elif what == "visor":
+                ac, arg = argument("a glow in percent")
+                if not re.match(r"^\d+$", arg) or int(arg) > 100:
+                    raise StoryError(number, ac, "the visor's glow is a percentage, 0 to 100, not '%s'" % arg)
+                story.events.append(Event(eighths, "visor", int(arg), number))
             elif what == "beat":
                 ac, arg = argument("a name")
                 if not _NAME.match(arg):
@@ -260,7 +266,8 @@ def parse(text):
                     raise StoryError(number, ac, "beat '%s' named twice" % arg)
                 story.beats.append((arg, eighths, number))
             else:
-                raise StoryError(number, c, "unknown '%s' (key, cut, view, flash, fade, card, beat)" % what)
+                raise StoryError(number, c, "unknown '%s' (key, cut, view, flash, fade, card, visor, beat)"
+                                 % what)
     if story.bpm is None:
         raise StoryError(1, 1, "no `tempo` line")
     if story.length is None:
