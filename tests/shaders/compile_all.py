@@ -23,6 +23,8 @@ PROGRAMS = [
     ("irradiance", ["irradiance.comp"]),
     ("prefilter", ["prefilter.comp"]),
     ("brdf_lut", ["brdf_lut.comp"]),
+    ("overlay_text", ["overlay.vert", "overlay_text.frag"]),
+    ("overlay", ["overlay.vert", "overlay.frag"]),
 ]
 
 
