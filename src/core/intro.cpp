@@ -1,8 +1,10 @@
 // Orchestration only: init runs generate -> precompute -> the scene's build; frame runs
 // evaluate -> the passes. What each step does lives in its own folder.
 #include "core/intro.h"
+#include "audio/soundtrack.h"
 #include "config.h"
 #include "content/content.h"
+#include "content/tempo.h"
 #include "core/stats.h"
 #include "precompute/ibl.h"
 #include "render/frame_targets.h"
@@ -33,7 +35,7 @@ const Pass PASSES[] = {
 };
 
 // Each stage's share of the loading bar, in percent (roughly its time on a slow machine).
-const unsigned char STAGE_SHARE[STAGE_COUNT] = {45, 5, 5, 10, 10, 15, 5, 5};
+const unsigned char STAGE_SHARE[STAGE_COUNT] = {45, 5, 5, 10, 10, 15, 5, 5, 10};
 
 struct Precalc {
     ProgressFn progress;
@@ -100,7 +102,8 @@ bool init(const Scene& the_scene, ProgressFn progress, void* user)
     STAT(intro_stats = Stats());
     Precalc precalc = {progress, user, 0, 0};
     IblMaps& ibl = world.ibl;
-    // generate
+    // generate (the song renders on worker threads meanwhile, STAGE_SONG waits for it)
+    soundtrack_start();
     if (!precalc.begin(STAGE_TEXTURES)) return false;
     if (!scene_pass_init() || !post_pass_init() || !ibl_init()) return false;
     if (!generate_textures(precalc)) return false;
@@ -127,6 +130,9 @@ bool init(const Scene& the_scene, ProgressFn progress, void* user)
     if (!precalc.begin(STAGE_SCENE) || !scene->build(world)) return false;
     STAT(intro_stats.lights = LIGHT_COUNT);
     STAT(intro_stats.joints = JOINT_COUNT);
+    if (!precalc.begin(STAGE_SONG)) return false;
+    while (!soundtrack_wait(15))
+        if (!precalc.within(soundtrack_progress())) return false;
     return precalc.begin(STAGE_COUNT);
 }
 
@@ -135,6 +141,9 @@ void frame(float time, const Viewport& viewport)
     if (viewport.width <= 0 || viewport.height <= 0) return; // minimised window
     FrameInputs inputs;
     scene->evaluate(time, inputs);
+    inputs.music_time = time;
+    inputs.music_beat = time * (1.f / seconds_per_beat());
+    inputs.music_kick = soundtrack_kick(time);
     frame_targets_prepare(targets, viewport);
     for (Pass pass : PASSES) pass(world, inputs, targets);
 }

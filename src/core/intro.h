@@ -16,6 +16,7 @@ enum PrecalcStage {
     STAGE_PREFILTER,  // GGX pre-filtered mips
     STAGE_BRDF_LUT,   // split-sum lookup table (eq. 3.2-3.4)
     STAGE_SCENE,      // what the scene adds and draws (src/scenes)
+    STAGE_SONG,       // waits for the song (src/audio), rendered on worker threads since init began
     STAGE_COUNT
 };
 

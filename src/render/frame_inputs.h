@@ -28,4 +28,8 @@ struct FrameInputs {
     // ---- direction (issue 14: fades, cards, the robot's view HUD, ...): fields added here ----
 
     // ---- music (issue 12: the song's position, ...): fields added here ----------------------
+    // The clock this frame shows (the sound's position in the exe), in seconds and in beats
+    // (content/tempo.h; bar = beat / BEATS_PER_BAR), and the sidechain's curve: 1 at each kick,
+    // falling to 0 before the next (for a picture that pulses with the kick).
+    float music_time, music_beat, music_kick;
 };

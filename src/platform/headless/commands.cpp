@@ -18,8 +18,8 @@ double now_seconds()
 }
 
 // core/intro.h's PrecalcStage, in order.
-const char* const stage_names[] = {"textures",   "meshes",    "animation", "probe",
-                                   "irradiance", "prefilter", "brdf_lut",  "scene"};
+const char* const stage_names[] = {"textures",  "meshes",   "animation", "probe", "irradiance",
+                                   "prefilter", "brdf_lut", "scene",     "song"};
 static_assert(sizeof stage_names / sizeof *stage_names == STAGE_COUNT, "a name per stage");
 
 struct StageTimer {
