@@ -27,7 +27,8 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/src/precompute/*.cpp
     ${CMAKE_SOURCE_DIR}/src/animation/*.cpp
     ${CMAKE_SOURCE_DIR}/src/render/*.cpp
-    ${CMAKE_SOURCE_DIR}/src/scenes/*.cpp)
+    ${CMAKE_SOURCE_DIR}/src/scenes/*.cpp
+    ${CMAKE_SOURCE_DIR}/src/audio/*.cpp)
 # The test scenes: compiled only into variants with INTRO_EXTRA_SCENES=1.
 file(GLOB EXTRA_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/scenes/extra/*.cpp)
 # What the exe has instead of a C runtime (platform independent, unit-tested natively).
@@ -76,6 +77,19 @@ function(intro_shader_header dir minified)
         COMMENT "Embedding shaders (${dir})")
 endfunction()
 
+# The song: tools/songc compiles src/audio/song/intro.song into gen-song/song_data.h (and the
+# raw stream, song.bin, for the size ledger). Generated in the build tree only.
+set(SONG_TEXT ${CMAKE_SOURCE_DIR}/src/audio/song/intro.song)
+set(SONG_DIR ${CMAKE_BINARY_DIR}/gen-song)
+set(SONG_HEADER ${SONG_DIR}/song_data.h)
+add_custom_command(OUTPUT ${SONG_HEADER} ${SONG_DIR}/song.bin
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SONG_DIR}
+    COMMAND ${PYTHON3} ${CMAKE_SOURCE_DIR}/tools/songc ${SONG_TEXT} -o ${SONG_HEADER}
+            --bin ${SONG_DIR}/song.bin
+    DEPENDS ${SONG_TEXT} ${CMAKE_SOURCE_DIR}/tools/songc ${CMAKE_SOURCE_DIR}/src/audio/synth_params.h
+            ${CMAKE_SOURCE_DIR}/src/content/tempo.h
+    COMMENT "Compiling the song")
+
 # intro_variant(NAME target KIND win32-exe|library SHADERS minified|readable [ORDINARY]
 #               [SWITCHES ...])
 # The one way a build of the intro is made: the core (plus the test scenes where
@@ -93,7 +107,7 @@ function(intro_variant)
     else()
         message(FATAL_ERROR "intro_variant(${V_NAME}): SHADERS must be minified or readable")
     endif()
-    set(sources ${CORE_SOURCES} ${gen}/shaders.h)
+    set(sources ${CORE_SOURCES} ${gen}/shaders.h ${SONG_HEADER})
     if("INTRO_EXTRA_SCENES=1" IN_LIST V_SWITCHES)
         list(APPEND sources ${EXTRA_SCENE_SOURCES})
     endif()
@@ -105,14 +119,15 @@ function(intro_variant)
         endif()
         add_executable(${V_NAME} WIN32 ${sources} ${RUNTIME_SOURCES}
             ${CMAKE_SOURCE_DIR}/src/platform/win32/main.cpp
-            ${CMAKE_SOURCE_DIR}/src/platform/win32/crt.cpp)
+            ${CMAKE_SOURCE_DIR}/src/platform/win32/crt.cpp
+            ${CMAKE_SOURCE_DIR}/src/platform/win32/sound.cpp)
         target_include_directories(${V_NAME} PRIVATE ${CMAKE_SOURCE_DIR}/src
-            ${CMAKE_SOURCE_DIR}/shaders ${gen} ${CMAKE_BINARY_DIR}/glm-only)
+            ${CMAKE_SOURCE_DIR}/shaders ${gen} ${CMAKE_BINARY_DIR}/glm-only ${SONG_DIR})
         target_compile_definitions(${V_NAME} PRIVATE ${V_SWITCHES})
         target_compile_options(${V_NAME} PRIVATE ${SIZE_FLAGS})
         target_link_options(${V_NAME} PRIVATE ${link_flags}
             -Wl,-Map,${INTRO_OUTPUT_DIR}/${V_NAME}.map)
-        target_link_libraries(${V_NAME} PRIVATE kernel32 user32 gdi32 opengl32)
+        target_link_libraries(${V_NAME} PRIVATE kernel32 user32 gdi32 opengl32 winmm)
         set_target_properties(${V_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${INTRO_OUTPUT_DIR})
         if(NOT V_ORDINARY)
             # ld writes a relocation table for any image with exports (the hybrid-GPU DWORDs of
@@ -125,8 +140,10 @@ function(intro_variant)
     elseif(V_KIND STREQUAL "library")
         add_library(${V_NAME} STATIC ${sources})
         target_include_directories(${V_NAME} PUBLIC ${CMAKE_SOURCE_DIR}/src
-            ${CMAKE_SOURCE_DIR}/shaders ${gen})
+            ${CMAKE_SOURCE_DIR}/shaders ${gen} ${SONG_DIR})
         target_compile_definitions(${V_NAME} PUBLIC ${V_SWITCHES})
+        # The synth's threads (audio/workers.h) natively: std::thread.
+        target_link_libraries(${V_NAME} PUBLIC intro_workers)
         target_compile_options(${V_NAME} PRIVATE ${WARNINGS})
     else()
         message(FATAL_ERROR "intro_variant(${V_NAME}): KIND must be win32-exe or library")
@@ -182,6 +199,10 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(WARNINGS -Wall -Wextra -Wundef -Wno-missing-field-initializers)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+find_package(Threads REQUIRED)
+add_library(intro_workers STATIC ${CMAKE_SOURCE_DIR}/src/platform/native/workers.cpp)
+target_include_directories(intro_workers PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(intro_workers PUBLIC Threads::Threads)
 
 # The core for the runner and the tests (readable shaders, diagnostics, the test scenes), and a
 # second copy with the compo exe's minified shaders behind intro-headless-minified, which

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """What the linked Win32 exe must be: PE32 i386, GUI subsystem, imports only from kernel32,
-user32, gdi32 and opengl32 (read with objdump, as README says), no C runtime, no TLS, no static
+user32, gdi32, opengl32 and winmm (the sound, issue 12) (read with objdump, as README says), no C runtime, no TLS, no static
 constructors (nothing would run them: there is no CRT start-up code), no relocations, fixed base.
 usage: pe_checks.py EXE..."""
 import subprocess
@@ -10,7 +10,7 @@ import pefile
 
 from gpu_exports import GPU_EXPORTS, gpu_exports
 
-ALLOWED = {"kernel32.dll", "user32.dll", "gdi32.dll", "opengl32.dll"}
+ALLOWED = {"kernel32.dll", "user32.dll", "gdi32.dll", "opengl32.dll", "winmm.dll"}
 failures = 0
 
 

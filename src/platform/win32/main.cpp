@@ -6,6 +6,7 @@
 #include "gl/gl_api.h"
 #include "core/log.h"
 #include "gl/gl_util.h"
+#include "platform/win32/sound.h"
 #include "scenes/scene.h"
 
 // From WGL_ARB_create_context / _profile (wglext.h is not needed for four constants).
@@ -30,12 +31,14 @@ static HDC dc;
 static HGLRC context;
 static Viewport screen;
 
-// Every way out: the GL context released and deleted and the window's DC given back before
-// ExitProcess, since some drivers crash or hang when a process exits with a context current (a
-// "stopped working" dialog left on the compo screen). The window itself goes with the process:
-// DestroyWindow first added 2 s to every quit under Wine and nothing a driver needs.
+// Every way out: the sound stopped at once, the GL context released and deleted and the
+// window's DC given back before ExitProcess, since some drivers crash or hang when a process
+// exits with a context current (a "stopped working" dialog left on the compo screen). The
+// window itself goes with the process: DestroyWindow first added 2 s to every quit under Wine
+// and nothing a driver needs.
 [[noreturn]] static void quit(UINT code)
 {
+    sound_stop();
     wglMakeCurrent(0, 0);
     if (context) wglDeleteContext(context);
     if (dc) ReleaseDC(window, dc);
@@ -290,6 +293,7 @@ extern "C" void __stdcall entry()
             while (*s && *s != ' ') ++s;
             capture(s);
         }
+        if (s[1] == 'w' && s[2] == 'a') sound_write_wav(s + 4); // /wav FILE.wav
 #endif
     }
 
@@ -304,6 +308,7 @@ extern "C" void __stdcall entry()
     draw_frame(0);
     gl.Finish();
 
+    sound_start();
     double start = seconds_now();
     float end = intro::duration();
 #if INTRO_LOG
@@ -311,7 +316,8 @@ extern "C" void __stdcall entry()
 #endif
     for (;;) {
         pump_messages();
-        float t = float(seconds_now() - start);
+        // The sound is the clock (the wall clock where there is no sound device).
+        float t = sound_seconds(float(seconds_now() - start));
         if (t >= end) break; // plays once, no loop
         draw_frame(t);
         SwapBuffers(dc);
