@@ -22,6 +22,7 @@ const Command commands[] = {
     {"video", command_video,
      "video [--backend egl|osmesa] [--scene NAME] --size WxH --fps N [--from T] [--to T] --out "
      "FILE.mp4"},
+    {"audio", command_audio, "audio [--from T] [--to T] --out FILE.wav"},
 };
 
 void print_usage(FILE* to)

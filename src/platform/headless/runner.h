@@ -46,3 +46,8 @@ int command_bench(int argc, char** argv);
 int command_info(int argc, char** argv);
 int command_dump(int argc, char** argv);
 int command_video(int argc, char** argv);
+int command_audio(int argc, char** argv);
+
+// The soundtrack's frames as a 16-bit stereo WAV (audio.cpp); false with `error` set.
+bool write_wav(const std::string& path, const short* pcm, int frames, std::string& error);
+int song_frame(double seconds); // seconds to the song's frame (rounded)

@@ -1,4 +1,5 @@
-// video: renders the timeline at fixed time steps and streams the frames to ffmpeg (H.264 MP4).
+// video: renders the timeline at fixed time steps and streams the frames to ffmpeg (H.264 MP4),
+// with the soundtrack of the same span (AAC, 192 kbps) from a temporary WAV beside the output.
 //
 // Frame i shows the instant from + i / fps; there are round((to - from) * fps) frames. ffmpeg
 // reads raw rgb24 frames on a pipe and writes a temporary file beside the final one
@@ -7,6 +8,8 @@
 // temporary file. ffmpeg runs in its own process group so that Ctrl-C reaches only the runner,
 // which then stops ffmpeg itself and cleans up.
 #include "platform/headless/runner.h"
+#include "audio/dsp.h"
+#include "audio/soundtrack.h"
 #include "gl/gl_util.h"
 #include <algorithm>
 #include <chrono>
@@ -97,7 +100,7 @@ std::string format_clock(double seconds)
 }
 
 struct Capture {
-    std::string final_path, temp_path;
+    std::string final_path, temp_path, audio_path;
     int pipe_fd = -1;
     pid_t ffmpeg = -1;
 
@@ -113,6 +116,8 @@ struct Capture {
         ffmpeg = -1;
         if (!temp_path.empty()) unlink(temp_path.c_str());
         temp_path.clear();
+        if (!audio_path.empty()) unlink(audio_path.c_str());
+        audio_path.clear();
     }
 };
 
@@ -198,6 +203,32 @@ int command_video(int argc, char** argv)
         return finish(128 + interrupted);
     }
 
+    // The sound of the span: exactly as long as the frames (the song is rendered by now).
+    {
+        std::string wav = options.out + ".XXXXXX.wav";
+        std::vector<char> wav_name(wav.begin(), wav.end());
+        wav_name.push_back(0);
+        int wav_fd = mkstemps(wav_name.data(), 4);
+        std::string error = std::string("cannot write ") + wav + ": " + strerror(errno);
+        if (wav_fd >= 0) {
+            close(wav_fd);
+            capture.audio_path = wav_name.data();
+            int first = song_frame(from),
+                count = int(lround(frames / double(options.fps) * SAMPLE_RATE));
+            std::vector<short> pcm(size_t(2) * count, 0);
+            for (int i = 0; i < count && first + i < soundtrack_frames(); ++i) {
+                pcm[2 * i] = soundtrack_pcm()[2 * (first + i)];
+                pcm[2 * i + 1] = soundtrack_pcm()[2 * (first + i) + 1];
+            }
+            if (write_wav(capture.audio_path, pcm.data(), count, error)) error.clear();
+        }
+        if (!error.empty()) {
+            fprintf(stderr, "intro-headless: %s\n", error.c_str());
+            end_session(options);
+            return finish(EXIT_FAILED);
+        }
+    }
+
     // ffmpeg: raw rgb24 in on stdin; BT.709 (HD) matrix, limited range, tagged as such.
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0) {
@@ -225,6 +256,16 @@ int command_video(int argc, char** argv)
                                  fps_text,
                                  "-i",
                                  "pipe:0",
+                                 "-i",
+                                 capture.audio_path.c_str(),
+                                 "-map",
+                                 "0:v:0",
+                                 "-map",
+                                 "1:a:0",
+                                 "-c:a",
+                                 "aac",
+                                 "-b:a",
+                                 "192k",
                                  "-vf",
                                  "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
                                  "-c:v",
@@ -346,6 +387,8 @@ int command_video(int argc, char** argv)
         return finish(EXIT_FAILED);
     }
     capture.temp_path.clear();
+    unlink(capture.audio_path.c_str());
+    capture.audio_path.clear();
     fprintf(stderr, "video: %ld frames in %.1f s\n", frames, now_seconds() - start);
     printf("%s\n", capture.final_path.c_str());
     return finish(EXIT_OK);
