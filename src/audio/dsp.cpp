@@ -144,27 +144,22 @@ void reverb_init(Reverb& r, int side, float rt60, float damp)
 float reverb_process(Reverb& r, float x)
 {
     x *= r.input_gain;
+    const unsigned w = r.pos++;
     float sum = 0;
     for (int i = 0; i < REVERB_COMBS; ++i) {
         float* line = r.comb[i];
-        int p = r.comb_pos[i];
-        float out = line[p];
+        float out = line[(w - r.comb_length[i]) & (REVERB_COMB_LINE - 1)];
         r.comb_state[i] = flush_denormal(out + (r.comb_state[i] - out) * r.damp);
-        line[p] = x + r.comb_gain[i] * r.comb_state[i];
-        if (++p == r.comb_length[i]) p = 0;
-        r.comb_pos[i] = p;
+        line[w & (REVERB_COMB_LINE - 1)] = x + r.comb_gain[i] * r.comb_state[i];
         sum += out;
     }
     // Schroeder all-pass: v[n] = x[n] + g v[n-M], y[n] = v[n-M] - g v[n], g = 0.5.
     for (int i = 0; i < REVERB_ALLPASSES; ++i) {
         float* line = r.allpass[i];
-        int p = r.allpass_pos[i];
-        float delayed = line[p];
+        float delayed = line[(w - r.allpass_length[i]) & (REVERB_ALLPASS_LINE - 1)];
         float v = sum + 0.5f * delayed;
-        line[p] = flush_denormal(v);
+        line[w & (REVERB_ALLPASS_LINE - 1)] = flush_denormal(v);
         sum = delayed - 0.5f * v;
-        if (++p == r.allpass_length[i]) p = 0;
-        r.allpass_pos[i] = p;
     }
     return sum;
 }
@@ -195,11 +190,12 @@ void limit(float* x, float* gain, int n)
     float g = 1.f, after = 0.f; // after: the peak between i and i + 1
     for (int i = n - 1; i >= 0; --i) {
         float a = x[i] < 0.f ? -x[i] : x[i];
-        // Only near the ceiling can a point between samples pass it (by 3 dB at the very most).
+        // Only near the ceiling can a point between samples pass it: band-limited signals
+        // overshoot their samples by 3 dB at most (a full-scale tone at fs/4, sampled at 45°).
         float before = 0.f; // the peak between i - 1 and i
         float near = x[i > 0 ? i - 1 : 0];
         near = near < 0.f ? -near : near;
-        if ((a > 0.5f * LIMIT_CEILING || near > 0.5f * LIMIT_CEILING) && i >= 6 && i + 5 < n) {
+        if ((a > 0.7f * LIMIT_CEILING || near > 0.7f * LIMIT_CEILING) && i >= 6 && i + 5 < n) {
             for (int p = 0; p < 3; ++p) {
                 float y = 0.f;
                 for (int k = 0; k < TAPS; ++k) y += taps[p][k] * x[i - 6 + k];

@@ -143,13 +143,14 @@ DSP_INLINE float delay_process(Delay& d, float x)
 // lengths here are our own primes; each comb's feedback is set from the wanted RT60 (the time
 // the tail takes to fall 60 dB) as g = 10^(-3 L / (fs RT60)), so all eight decay alike.
 const int REVERB_COMBS = 8, REVERB_ALLPASSES = 4;
-const int REVERB_MAX_COMB = 1700, REVERB_MAX_ALLPASS = 640;
+// Lines are powers of two, read `length` behind one shared write position: no wrap per line.
+const int REVERB_COMB_LINE = 2048, REVERB_ALLPASS_LINE = 1024;
 struct Reverb {
-    float comb[REVERB_COMBS][REVERB_MAX_COMB];
-    float allpass[REVERB_ALLPASSES][REVERB_MAX_ALLPASS];
+    float comb[REVERB_COMBS][REVERB_COMB_LINE];
+    float allpass[REVERB_ALLPASSES][REVERB_ALLPASS_LINE];
     int comb_length[REVERB_COMBS], allpass_length[REVERB_ALLPASSES];
     float comb_gain[REVERB_COMBS], comb_state[REVERB_COMBS];
-    int comb_pos[REVERB_COMBS], allpass_pos[REVERB_ALLPASSES];
+    unsigned pos;
     float damp, input_gain;
 };
 void reverb_init(Reverb& r, int side, float rt60, float damp);

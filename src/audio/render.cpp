@@ -17,6 +17,7 @@ struct Strip {
     int base, from, to;
     const Song* song;   // null: no channel strip
     const Track* track; // its curves
+    float volume;       // its instrument's volume as a gain
 };
 
 const float* wave_table(const WaveTables& t, int wave, float hz)
@@ -30,8 +31,10 @@ const float* wave_table(const WaveTables& t, int wave, float hz)
 float strip_gain(const Strip& strip, const float* p, int frame)
 {
     if (!strip.song) return 1.f;
-    float db = p[P_VOLUME] + curve_value(strip.track->curves[CURVE_VOLUME], frame);
-    return db_gain(db) * (1.f - p[P_DUCK] * duck_level(*strip.song, frame));
+    const Curve& volume = strip.track->curves[CURVE_VOLUME];
+    float gain = strip.volume; // db_gain(p[P_VOLUME]), when there is no curve
+    if (volume.count) gain = db_gain(p[P_VOLUME] + curve_value(volume, frame));
+    return gain * (1.f - p[P_DUCK] * duck_level(*strip.song, frame));
 }
 
 // The amplitude restarts BURSTS times, BURST_TIME apart, each falling as (1 - x)^2; then the
@@ -110,34 +113,50 @@ void render_note(const WaveTables& tables, const Instrument& instrument, const N
     float gain0 = envelope_level(amp, 0, off) * note.velocity * burst_gain(p, 0) *
                   strip_gain(strip, p, note.start);
     float noise0 = p[P_NOISE];
+    // What stays put for the whole note is worked out once (transcendentals are dear on x87):
+    // the pitch without vibrato, glide or sweep, the filter without envelope, LFO or curve.
+    const bool uses_lfo = p[P_VIBRATO] != 0.f || p[P_PWM] != 0.f || p[P_LFO_CUTOFF] != 0.f;
+    const bool gliding = p[P_GLIDE] > 0.f && note.from != note.pitch;
+    const bool sweeping = p[P_SWEEP_TIME] > 0.f && p[P_SWEEP] != 0.f;
+    const bool moving_pitch = p[P_VIBRATO] != 0.f || gliding || sweeping;
+    const bool moving_cutoff = p[P_MOD_CUTOFF] != 0.f || p[P_LFO_CUTOFF] != 0.f ||
+                               (strip.song && strip.track->curves[CURVE_CUTOFF].count);
+    const float* table1 = tables.sine;
+    const float* table2 = tables.sine;
     for (int b = note.start; b < end && b < strip.to; b += CONTROL_BLOCK) {
         const int n = end - b < CONTROL_BLOCK ? end - b : CONTROL_BLOCK;
+        const bool first = b == note.start;
         const float t0 = (b - note.start) * inv_fs, t1 = t0 + n * inv_fs,
                     tm = t0 + 0.5f * n * inv_fs;
         // The LFO runs on the song's clock (free-running: a pad's movement continues across
         // notes), phase from the absolute frame.
-        float cycles = p[P_LFO_RATE] * (float(b) * inv_fs);
-        const float lfo = sinf(2.f * PI * (cycles - floorf(cycles)));
-
-        float pitch = note.pitch + p[P_VIBRATO] * 0.01f * lfo;
-        if (p[P_GLIDE] > 0.f)
-            pitch += (note.from - note.pitch) * exp2f(-LN100_LOG2E * tm / p[P_GLIDE]);
-        if (p[P_SWEEP_TIME] > 0.f) pitch += p[P_SWEEP] * exp2f(-LN100_LOG2E * tm / p[P_SWEEP_TIME]);
-        const float hz = note_hz(pitch);
-        const float* table1 = wave_table(tables, wave1, hz * ratio_top);
-        const float* table2 = wave_table(tables, wave2, hz * ratio_top * ratio2);
-        for (int u = 0; u < unison; ++u) {
-            inc1[u] = phase_increment(hz * ratio[u]);
-            inc2[u] = phase_increment(hz * ratio[u] * ratio2);
+        float lfo = 0.f;
+        if (uses_lfo) {
+            float cycles = p[P_LFO_RATE] * (float(b) * inv_fs);
+            lfo = sinf(2.f * PI * (cycles - floorf(cycles)));
+        }
+        if (first || moving_pitch) {
+            float pitch = note.pitch + p[P_VIBRATO] * 0.01f * lfo;
+            if (gliding) pitch += (note.from - note.pitch) * exp2f(-LN100_LOG2E * tm / p[P_GLIDE]);
+            if (sweeping) pitch += p[P_SWEEP] * exp2f(-LN100_LOG2E * tm / p[P_SWEEP_TIME]);
+            const float hz = note_hz(pitch);
+            table1 = wave_table(tables, wave1, hz * ratio_top);
+            table2 = wave_table(tables, wave2, hz * ratio_top * ratio2);
+            for (int u = 0; u < unison; ++u) {
+                inc1[u] = phase_increment(hz * ratio[u]);
+                inc2[u] = phase_increment(hz * ratio[u] * ratio2);
+            }
         }
         float width = p[P_PW] + p[P_PWM] * 0.5f * lfo;
         width = width < 0.02f ? 0.02f : width > 0.98f ? 0.98f : width;
         const unsigned pw = unsigned(int(width * 2147483648.f)) << 1;
         if (mode) {
-            float c =
-                cutoff + p[P_MOD_CUTOFF] * envelope_level(mod, tm, off) + p[P_LFO_CUTOFF] * lfo;
-            if (strip.song) c += curve_value(strip.track->curves[CURVE_CUTOFF], b);
-            svf_coefficients(fc, mode, note_hz(c), p[P_RESONANCE]);
+            if (first || moving_cutoff) {
+                float c = cutoff + p[P_LFO_CUTOFF] * lfo;
+                if (p[P_MOD_CUTOFF] != 0.f) c += p[P_MOD_CUTOFF] * envelope_level(mod, tm, off);
+                if (strip.song) c += curve_value(strip.track->curves[CURVE_CUTOFF], b);
+                svf_coefficients(fc, mode, note_hz(c), p[P_RESONANCE]);
+            }
             filter_l.s1 = flush_denormal(filter_l.s1);
             filter_l.s2 = flush_denormal(filter_l.s2);
             filter_r.s1 = flush_denormal(filter_r.s1);
@@ -239,7 +258,7 @@ int voice_tail(const Instrument& instrument)
 void render_voice(const WaveTables& tables, const Instrument& instrument, const Note& note,
                   float* left, float* right, int frames)
 {
-    Strip strip = {{left, right, 0, 0}, note.start, note.start, note.start + frames, 0, 0};
+    Strip strip = {{left, right, 0, 0}, note.start, note.start, note.start + frames, 0, 0, 1.f};
     render_note(tables, instrument, note, 1, strip);
 }
 
@@ -313,6 +332,7 @@ void render_dry(RenderJob& job, int part)
         const Track& track = song.tracks[t];
         const Instrument& instrument = song.instruments[track.instrument];
         strip.track = &track;
+        strip.volume = db_gain(instrument.p[P_VOLUME]);
         int tail = voice_tail(instrument);
         for (int i = 0; i < track.note_count && track.notes[i].start < strip.to; ++i) {
             const Note& note = track.notes[i];
