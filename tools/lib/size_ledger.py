@@ -122,6 +122,42 @@ def measure(build):
     return entries
 
 
+# The music's parts (issue 12: synth + player + song <= 8,000 packed bytes), from the packer
+# sidecar's symbols: each symbol's packed bytes, by the object file it came from.
+AUDIO_PARTS = {  # object file -> part
+    "dsp.cpp.obj": "synth", "render.cpp.obj": "synth",
+    "song.cpp.obj": "player", "soundtrack.cpp.obj": "player", "sound.cpp.obj": "player",
+}
+AUDIO_BUDGET = 8000
+
+
+def audio_entries(build):
+    """Ledger lines for the synth, the player and the song, packed and unpacked, and their sum."""
+    figures = pack_figures(build)
+    if not figures:
+        return []
+    packed = {"synth": 0.0, "player": 0.0, "song": 0.0}
+    raw = {"synth": 0, "player": 0, "song": 0}
+    for symbol in figures.get("symbols", []):
+        name = symbol["name"]
+        obj = re.search(r"([\w.-]+\.obj)\)?$", name)
+        part = AUDIO_PARTS.get(obj.group(1)) if obj else None
+        if re.search(r"\bSONG_DATA\b", name):
+            part = "song"  # the stream itself, out of soundtrack.cpp's symbols
+        if part:
+            packed[part] += symbol["packed"]
+            raw[part] += symbol["size"]
+    entries = []
+    for part in ("synth", "player", "song"):
+        entries.append((f"audio.{part}.packed", round(packed[part])))
+        entries.append((f"audio.{part}.unpacked", raw[part]))
+    entries.append(("audio.total.packed", round(sum(packed.values()))))
+    stream = os.path.join(build, "gen-song", "song.bin")
+    if os.path.exists(stream):
+        entries.append(("audio.song.stream_bytes", os.path.getsize(stream)))
+    return entries
+
+
 def read_ledger(path):
     values = {}
     if os.path.exists(path):
@@ -134,7 +170,7 @@ def read_ledger(path):
 
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build")
-    entries = measure(build)
+    entries = measure(build) + audio_entries(build)
     committed = read_ledger(LEDGER)
     lines = []
     for key, value in entries:
