@@ -24,7 +24,7 @@ void render(void*)
 
 } // namespace
 
-void soundtrack_start()
+void soundtrack_start(int spare)
 {
     if (decoded) return;
     decoded = song_decode(SONG_DATA, sizeof SONG_DATA, song);
@@ -36,7 +36,7 @@ void soundtrack_start()
         return;
     }
     tables = new WaveTables;
-    render_begin(job, song, *tables, 0, song.frames, worker_cpu_count(), pcm);
+    render_begin(job, song, *tables, 0, song.frames, worker_cpu_count() - spare, pcm);
     worker = worker_start(render, 0);
     if (!worker) render(0);
 }

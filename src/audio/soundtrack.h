@@ -2,9 +2,10 @@
 // rendered in the background at precalc, played by the platform, read by the frame.
 #pragma once
 
-// Decodes the song and starts rendering it on worker threads; returns at once (or after the
-// render, where no thread can start). Once rendered, later calls do nothing.
-void soundtrack_start();
+// Decodes the song and starts rendering it on worker threads, leaving `spare` processors to
+// the caller (at least one thread renders); returns at once (or after the render, where no
+// thread can start). Once started, later calls do nothing.
+void soundtrack_start(int spare);
 // Waits up to timeout_ms (< 0: until done); true once the whole song is rendered.
 bool soundtrack_wait(int timeout_ms);
 float soundtrack_progress(); // 0 .. 1

@@ -102,8 +102,9 @@ bool init(const Scene& the_scene, ProgressFn progress, void* user)
     STAT(intro_stats = Stats());
     Precalc precalc = {progress, user, 0, 0};
     IblMaps& ibl = world.ibl;
-    // generate (the song renders on worker threads meanwhile, STAGE_SONG waits for it)
-    soundtrack_start();
+    // generate (the song renders on worker threads meanwhile, leaving a processor to this
+    // thread; STAGE_SONG waits for it)
+    soundtrack_start(1);
     if (!precalc.begin(STAGE_TEXTURES)) return false;
     if (!scene_pass_init() || !post_pass_init() || !ibl_init()) return false;
     if (!generate_textures(precalc)) return false;

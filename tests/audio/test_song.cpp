@@ -74,7 +74,7 @@ TEST(Song, ACutOrDamagedStreamIsRefusedWithoutACrash)
 
 TEST(Render, ASpanOfTheSongMatchesTheWholeRender)
 {
-    soundtrack_start();
+    soundtrack_start(0);
     ASSERT_TRUE(soundtrack_wait(-1));
     const short* whole = soundtrack_pcm();
     Decoded d;
@@ -96,7 +96,7 @@ TEST(Render, ASpanOfTheSongMatchesTheWholeRender)
 
 TEST(Soundtrack, KickCurveFollowsTheKicks)
 {
-    soundtrack_start();
+    soundtrack_start(0);
     // The groove's first kick is on bar 18; nothing ducks in the opening.
     EXPECT_EQ(soundtrack_kick(8.f), 0.f);
     EXPECT_NEAR(soundtrack_kick(bar_time(18) + 0.01f), 1.f, 0.1f);

@@ -115,7 +115,7 @@ int command_audio(int argc, char** argv)
     const short* pcm;
     int frames;
     if (song_file.empty()) {
-        soundtrack_start();
+        soundtrack_start(0);
         soundtrack_wait(-1);
         pcm = soundtrack_pcm();
         frames = soundtrack_frames();

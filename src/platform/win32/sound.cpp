@@ -122,7 +122,7 @@ void sound_write_wav(const char* args)
         ExitProcess(1);
     }
     double start = seconds();
-    soundtrack_start();
+    soundtrack_start(0);
     soundtrack_wait(-1);
     DWORD ms = DWORD((seconds() - start) * 1000);
 
