@@ -6,6 +6,7 @@
 #include "audio/dsp.h"
 #include "audio/soundtrack.h"
 #include "audio/workers.h"
+#include "core/log.h"
 
 // ---- workers.h: a Worker is the thread's HANDLE -------------------------------------------------
 namespace {
@@ -59,8 +60,10 @@ void sound_start()
     WAVEFORMATEX format = {WAVE_FORMAT_PCM, 2, SAMPLE_RATE, SAMPLE_RATE * 4, 4, 16, 0};
     if (waveOutOpen(&device, WAVE_MAPPER, &format, 0, 0, CALLBACK_NULL) != MMSYSERR_NOERROR) {
         device = 0; // no audio device: silent, on the wall clock
+        log_text("sound: no audio device, the wall clock is the clock\n");
         return;
     }
+    log_text("sound: waveOut plays, its position is the clock\n");
     // One buffer holding the whole song: nothing to refill, nothing to drift.
     buffer.lpData = (LPSTR)soundtrack_pcm();
     buffer.dwBufferLength = DWORD(soundtrack_frames()) * 4;
@@ -83,6 +86,7 @@ float sound_seconds(float wall)
     // behind the wall clock, the wall clock takes over for good.
     if (samples < 0.f || wall - t > 1.f) {
         stalled = true;
+        log_text("sound: the device's position stalled, the wall clock takes over\n");
         return wall;
     }
     return t;
