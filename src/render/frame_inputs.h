@@ -53,4 +53,12 @@ struct FrameInputs {
     // (content/tempo.h; bar = beat / BEATS_PER_BAR), and the sidechain's curve: 1 at each kick,
     // falling to 0 before the next (for a picture that pulses with the kick).
     float music_time, music_beat, music_kick;
+
+    // ---- edit mode (issue 18): passes the maker switched off (build/intro-edit only) -------
+    // A set of PASS_OFF_* bits; 0 in the exe, the runner and the tests. The look's passes read
+    // it so the edit mode can show what each one adds.
+    unsigned passes_off;
 };
+
+// Bits of FrameInputs::passes_off.
+enum PassOff { PASS_OFF_SHADOWS = 1, PASS_OFF_AO = 2, PASS_OFF_BLOOM = 4, PASS_OFF_AA = 8 };
