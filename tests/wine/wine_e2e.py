@@ -36,6 +36,8 @@ SHOT_AFTER = 6.0        # seconds after the window appears, at the earliest
 SHOT_DEADLINE = 60.0    # ... and at the latest
 BLACK = 8.0             # a mean colour below this in every channel: black or the loading bar
 HEADLESS_SPAN = 15.0    # headless instants 0, 0.5, ... up to this (precalc + start-up vary)
+CLOSE_RESEND = 0.5      # seconds between close requests (closing_the_window_quits)
+CLOSE_BOUND = 5.0       # ... and the exe gone within this many after the first
 FIRST_FRAME_BOUND = 1.5 # the first present, in median frame intervals after the clock's start
 
 
@@ -160,21 +162,33 @@ def closing_the_window_quits(env, exe):
     protocols, delete = d.intern_atom("WM_PROTOCOLS"), d.intern_atom("WM_DELETE_WINDOW")
     # Wine may map more than one X window named "intro" (the top level and its client area):
     # the close request goes to the one that takes WM_DELETE_WINDOW, as a window manager's would.
-    sent = 0
+    targets = []
     for window_id in windows(env):
         w = d.create_resource_object("window", int(window_id))
-        if delete not in (w.get_wm_protocols() or []):
-            continue
-        event = protocol.event.ClientMessage(window=w, client_type=protocols,
-                                             data=(32, [delete, X.CurrentTime, 0, 0, 0]))
-        w.send_event(event, event_mask=X.NoEventMask)
-        sent += 1
-    d.flush()
-    d.close()
-    if not sent:
+        if delete in (w.get_wm_protocols() or []):
+            targets.append(w)
+    if not targets:
+        d.close()
         proc.kill()
         sys.exit("FAIL: no window of the exe takes WM_DELETE_WINDOW")
-    expect_exit(proc, 0, 3, "closing the window (WM_DELETE_WINDOW)")
+    # Wine on Xvfb with no window manager drops some close requests: seen needing 1 to 4 sends
+    # 0.75 s apart while the exe kept presenting frames and a focused Escape quit it at once.
+    # So the request is repeated, as a person clicks the close button again; the exe's answer to
+    # WM_CLOSE has no state, so an exe that ignores closing still fails here.
+    t0 = time.time()
+    sends = 0
+    while True:
+        for w in targets:
+            event = protocol.event.ClientMessage(window=w, client_type=protocols,
+                                                 data=(32, [delete, X.CurrentTime, 0, 0, 0]))
+            w.send_event(event, event_mask=X.NoEventMask)
+        d.flush()
+        sends += 1
+        if wait_exit(proc, CLOSE_RESEND) is not None or time.time() - t0 > CLOSE_BOUND:
+            break
+    d.close()
+    print(f"closing the window: {sends} WM_DELETE_WINDOW request(s)")
+    expect_exit(proc, 0, max(0.1, CLOSE_BOUND - (time.time() - t0)), "closing the window (WM_DELETE_WINDOW)")
 
 
 def message_box_then_exit_1(env, exe, what):
