@@ -125,6 +125,7 @@ typedef struct {
     uint32_t* mt; /* match table */
     int32_t* w;   /* 2 mixers * PK_MIXSETS * PK_NIN */
     int16_t* st;  /* stretch, 4096 */
+    uint16_t* apm; /* final APM: 256 partial bytes x 33 knots (16-bit probabilities) */
     uint8_t* buf; /* history; buf[-8..-1] must be readable zeros */
     uint32_t tbits;
     uint32_t salt;
@@ -141,6 +142,7 @@ typedef struct {
     int32_t dot[2], pm[2]; /* mixer outputs (stretch / prob) */
     uint32_t wset[2];
     uint32_t mptr, mlen, mbit, midx; /* match model */
+    uint32_t aidx;                   /* the APM knot the last prediction updates */
     PkCfg cfg;
     uint32_t h[PK_MAXM], idx[PK_MAXM];
     int32_t x[PK_NIN];
@@ -153,7 +155,9 @@ typedef struct {
 
 /* memory needed by pk_init for a history of nbuf bytes (bytes, 16-aligned parts) */
 #define PK_MEM_HT(tb) ((uint32_t)4 << (tb))
-#define PK_MEM_FIXED  ((uint32_t)(4 << PK_MTBITS) + 2 * PK_MIXSETS * PK_NIN * 4 + 4096 * 2 + 16)
+#define PK_APM_BYTES (256 * 33 * 2)
+#define PK_MEM_FIXED                                                                           \
+    ((uint32_t)(4 << PK_MTBITS) + 2 * PK_MIXSETS * PK_NIN * 4 + 4096 * 2 + PK_APM_BYTES + 16)
 
 PK_API int pk_squash(int d)
 {
@@ -183,6 +187,8 @@ PK_API void pk_init(PkModel* m, uint8_t* mem, uint32_t tbits)
     mem += 2 * PK_MIXSETS * PK_NIN * 4;
     m->st = (int16_t*)mem;
     mem += 4096 * 2;
+    m->apm = (uint16_t*)mem;
+    mem += PK_APM_BYTES;
     m->buf = mem + 8;
     for (i = -2047; i <= 2047; i++) {
         int v = pk_squash(i);
@@ -192,6 +198,8 @@ PK_API void pk_init(PkModel* m, uint8_t* mem, uint32_t tbits)
     for (j = pi; j < 4096; j++) m->st[j] = 2047;
     for (i = 0; i < 256; i++) m->rt[i] = (uint16_t)(131072 / (2 * i + 3));
     for (i = 0; i < 64; i++) m->msm[i] = 32768;
+    /* every APM row starts as the identity: knot j = squash((j - 16) * 128) in 16 bits */
+    for (i = 0; i < 256 * 33; i++) m->apm[i] = (uint16_t)(pk_squash((i % 33 - 16) * 128) * 16);
     m->pos = 0;
     m->c1 = 0;
     m->mlen = 0;
@@ -400,8 +408,19 @@ PK_API int pk_predict(PkModel* m)
         m->dot[k] = (int32_t)s;
         m->pm[k] = pk_squash((int32_t)s);
     }
-    /* squash() stays within 1..4095, as the coder needs */
-    p = nm == 2 ? pk_squash((m->dot[0] + m->dot[1]) >> 1) : m->pm[0];
+    k = nm == 2 ? (m->dot[0] + m->dot[1]) >> 1 : m->dot[0];
+    p = pk_squash(k);
+    /* Final APM on the partial byte (order 0): the mixed stretch k + 2048 (1..4095) picks
+     * knot j = k' >> 7 with weight w = k' & 127 toward j + 1; the output is 1/4 the mixer's,
+     * 3/4 the APM's (issue 17: -181 bytes on the intro's stream). Only the nearer knot
+     * learns. The coder needs 1..4095: p in 1..4095, a in 0..4095, so (p + 3 a + 3) >> 2 stays in 1..4095. */
+    {
+        uint32_t s = (uint32_t)(k + 2048), j = s >> 7, w = s & 127;
+        const uint16_t* t = m->apm + m->c0 * 33 + j;
+        int32_t a = (int32_t)(t[0] * (128 - w) + t[1] * w) >> 11;
+        m->aidx = m->c0 * 33 + j + (w >> 6);
+        p = (p + 3 * a + 3) >> 2;
+    }
     return p;
 }
 
@@ -420,6 +439,10 @@ PK_API void pk_update(PkModel* m, int y)
             p -= ((p >> 8) * m->rt[c]) >> 8;
         if ((uint32_t)c < lim) c++;
         m->ht[m->idx[i]] = ((uint32_t)p ^ 0x200000) << 10 | c;
+    }
+    {
+        int32_t v = m->apm[m->aidx];
+        m->apm[m->aidx] = (uint16_t)(v + ((((y << 16) - y) - v) >> 7));
     }
     if (m->midx != 0xFFFF) {
         int32_t v = m->msm[m->midx];

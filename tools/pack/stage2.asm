@@ -74,6 +74,8 @@ VAR S_n, 4          ; context models of the part
 VAR S_mask, 4       ; -> its { mask, sel } pairs
 VAR S_y, 4
 VAR S_pr, 4         ; protection table
+VAR S_apm, 4        ; final APM: 256 x 33 u16 (model.h's apm)
+VAR S_aidx, 4       ; -> the knot the prediction's bit updates (model.h: aidx, an index)
 VAR S_xk, 1
 VAR S_xrem, 1
 VAR S_ximm, 1
@@ -170,7 +172,9 @@ start:
     mov [ebp + S_w], edi
     add edi, 2 * 256 * NIN * 4
     mov [ebp + S_st], edi
-    lea eax, [edi + 8192 + 8]
+    lea eax, [edi + 8192]
+    mov [ebp + S_apm], eax
+    add eax, 256 * 33 * 2 + 8
     mov [ebp + S_buf], eax
     ; st[j] = first i in -2047..2047 with squash(i) >= j (squash(2047) = 4095,
     ; so every j < 4096 is reached and model.h's 2047 tail is empty)
@@ -203,6 +207,22 @@ start:
     lea edi, [ebp + A_msm]
     mov eax, 32768
     rep stosw
+    ; APM rows: the knots << 4 (pk_init), 256 rows
+    mov edi, [ebp + S_apm]
+    xor ebx, ebx
+.ar:
+    mov edx, [ebp + S_par]
+    add edx, p_sq - p_blob
+    mov cl, 33
+.ak:
+    movzx eax, word [edx]
+    shl eax, 4
+    stosw
+    inc edx
+    inc edx
+    loop .ak
+    dec bl
+    jnz .ar
 
     ; ---- pk_dec_init
     mov eax, [esi + p_blob - p_meta] ; the compressed stream
@@ -387,11 +407,36 @@ start:
     cmp ebx, [ebp + S_nm]
     jb .mk
     cmp bl, 2
-    jne .p1                         ; one mixer: p = pm[0] (in eax)
-    mov eax, [ebp + S_dot]
+    mov eax, [ebp + S_dot]          ; k: one mixer's dot, or the average of two
+    jne .p0
     add eax, [ebp + S_dot + 4]
     sar eax, 1
-    call squash
+.p0:
+    push eax
+    call squash                     ; p
+    pop ecx
+    add ecx, 2048                   ; the APM: s = k + 2048, j = s >> 7, w = s & 127
+    mov edx, ecx
+    shr ecx, 7
+    and edx, 127
+    imul esi, [ebp + S_c0], 33
+    add esi, ecx
+    add esi, esi
+    add esi, [ebp + S_apm]          ; -> apm[c0 * 33 + j]
+    mov ecx, edx
+    shr ecx, 6
+    lea ecx, [esi + ecx * 2]
+    mov [ebp + S_aidx], ecx         ; the nearer knot learns
+    movzx ecx, word [esi]
+    movzx edi, word [esi + 2]
+    sub edi, ecx
+    imul edi, edx
+    shl ecx, 7
+    add ecx, edi                    ; t0 (128 - w) + t1 w
+    shr ecx, 11                     ; a
+    lea eax, [eax + ecx * 2 + 3]
+    add eax, ecx
+    shr eax, 2                      ; (p + 3 a + 3) >> 2
 .p1:
     ; ---- pk_dec_bit, eax = p
     mov ecx, [ebp + S_x1]
@@ -465,6 +510,15 @@ start:
     inc ecx
     jmp .uc
 .um:
+    mov edi, [ebp + S_aidx]         ; apm += ((y << 16) - y - apm) >> 7
+    movzx eax, word [edi]
+    mov edx, [ebp + S_y]
+    shl edx, 16
+    sub edx, [ebp + S_y]
+    sub edx, eax
+    sar edx, 7
+    add eax, edx
+    mov [edi], ax
     mov eax, [ebp + S_midx]
     test eax, eax
     js .umx
