@@ -188,8 +188,14 @@ def main():
         # the packer's two figures of merit, on one line every build
         lzma = figures["best_raw_lzma_bytes"]
         ratio = f"{figures['stream_bytes'] / lzma:.3f} x the best raw LZMA ({lzma})" if lzma > 0 else "no LZMA figure"
+        # against issue 17's targets (stream <= 0.75 x raw LZMA, fixed cost <= 2,000 B), so
+        # that every build says where the packer stands
+        met = lambda ok: "met" if ok else "NOT met"
+        ratio_ok = lzma > 0 and figures["stream_bytes"] <= 0.75 * lzma
+        fixed_ok = figures["fixed_bytes"] <= 2000
         head.append(f"packer: stream {figures['stream_bytes']} = {ratio}; fixed cost "
-                    f"{figures['fixed_bytes']} + padding {figures['parts']['padding']}")
+                    f"{figures['fixed_bytes']} + padding {figures['parts']['padding']}; "
+                    f"targets: ratio <= 0.750 {met(ratio_ok)}, fixed <= 2000 {met(fixed_ok)}")
     if os.path.exists(report):
         head.append("packer report: " + report)
     text = "\n".join(head + lines) + "\n"
