@@ -7,6 +7,7 @@
 //   intro.exe           (none)
 //   intro-test.exe      INTRO_CAPTURE INTRO_LOG          the compo build plus /capture and a log
 //   intro-headless, tests INTRO_LOG INTRO_HOST_GL INTRO_EXTRA_SCENES INTRO_STATS
+//   intro-edit          the same plus INTRO_EDIT
 // Whether the embedded shaders are minified is not a C switch: the variant picks which header
 // tools/glslmin generates (CMakeLists.txt, `SHADERS minified|readable`).
 // Costs: the packer's compressed stream (code + data + import names) of the compo exe with the
@@ -37,6 +38,12 @@
 // (measured 2026-12-14 against 16,556).
 #ifndef INTRO_STATS
 #define INTRO_STATS 0
+#endif
+// The live edit mode (build/intro-edit only, src/platform/edit): every program's sources come
+// from disk through edit_program (src/core/edit.h) and reload; the frame takes a free camera and
+// the pass switches. Never on in an exe: 0 bytes there.
+#ifndef INTRO_EDIT
+#define INTRO_EDIT 0
 #endif
 
 // ---- presentation ----------------------------------------------------------------------------

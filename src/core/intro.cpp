@@ -5,6 +5,7 @@
 #include "config.h"
 #include "content/content.h"
 #include "content/tempo.h"
+#include "core/edit.h"
 #include "core/stats.h"
 #include "precompute/ibl.h"
 #include "render/frame_targets.h"
@@ -25,6 +26,10 @@ namespace {
 const Scene* scene;
 World world;
 FrameTargets targets;
+#if INTRO_EDIT
+const EditFrame* edit;
+FrameInputs edit_inputs;
+#endif
 
 // The frame's passes, in order. A pass reads the world and the frame's inputs and draws into
 // the targets it owns or the previous passes left; adding one is a file in src/render/ and a
@@ -148,9 +153,28 @@ void frame(float time, const Viewport& viewport)
     inputs.music_time = time;
     inputs.music_beat = time * (1.f / seconds_per_beat());
     inputs.music_kick = soundtrack_kick(time);
+#if INTRO_EDIT
+    if (edit && edit->free_camera) inputs.eye = edit->eye, inputs.view = edit->view;
+    if (edit) inputs.passes_off = edit->passes_off;
+    edit_inputs = inputs;
+#endif
     frame_targets_prepare(targets, viewport);
     for (Pass pass : PASSES) pass(world, inputs, targets);
 }
+
+#if INTRO_EDIT
+void edit_set(const EditFrame* the_edit) { edit = the_edit; }
+const FrameInputs& edit_last_inputs() { return edit_inputs; }
+Viewport edit_box() { return targets.box; }
+
+void edit_draw_text(const OverlayText* text, int count)
+{
+    FrameInputs inputs = FrameInputs(); // no fade, flash or HUD: only the lines
+    for (int i = 0; i < count && i < OVERLAY_TEXT_MAX; ++i)
+        inputs.text[inputs.text_count++] = text[i];
+    overlay_pass(world, inputs, targets);
+}
+#endif
 
 float duration() { return story_duration(); }
 

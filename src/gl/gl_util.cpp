@@ -1,6 +1,7 @@
 #include "gl/gl_util.h"
 #include "core/log.h"
 #include "core/stats.h"
+#include "core/edit.h"
 
 static unsigned compile_stage(unsigned program, GLenum stage, const char* source)
 {
@@ -45,6 +46,9 @@ static unsigned link(unsigned program)
 
 unsigned gl_program(const char* vertex, const char* fragment)
 {
+#if INTRO_EDIT // build/intro-edit: the sources come from disk and reload (src/platform/edit)
+    return edit_program(vertex, fragment);
+#endif
     unsigned program = gl.CreateProgram();
     if (!compile_stage(program, GL_VERTEX_SHADER, vertex)) return 0;
     if (fragment && !compile_stage(program, GL_FRAGMENT_SHADER, fragment)) return 0;

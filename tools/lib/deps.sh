@@ -9,6 +9,7 @@ INTRO_PACKAGES=(
     python3 python3-numpy python3-pil python3-pefile python3-xlib  # test scripts: images, PE, X11 events
     xz-utils liblzma-dev nasm ffmpeg zip              # size ledger, packer (xz figures), stub, video, package
     xvfb xdotool x11-utils imagemagick                # Wine tests: display, keys, screenshots
+    libsdl2-dev                                       # build/intro-edit: window, input, sound
     wine wine32 libgl1:i386 libgl1-mesa-dri:i386      # 32-bit Wine with Mesa
 )
 
