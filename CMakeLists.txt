@@ -250,8 +250,13 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/gen-intro_core_edit/shader_table.h CON
 file(GLOB EDIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/platform/edit/*.cpp)
 add_executable(intro-edit ${EDIT_SOURCES} ${CMAKE_SOURCE_DIR}/src/platform/headless/image.cpp)
 target_link_libraries(intro-edit PRIVATE intro_core_edit PkgConfig::SDL2 PNG::PNG)
+# The story reloads through storyc and this C++ compiler (src/platform/edit/story_file.cpp),
+# with the core's switches.
+list(JOIN HOST_SWITCHES " -D" EDIT_FLAGS)
 target_compile_definitions(intro-edit PRIVATE INTRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    INTRO_PYTHON="${PYTHON3}")
+    INTRO_PYTHON="${PYTHON3}" INTRO_CXX="${CMAKE_CXX_COMPILER}"
+    INTRO_EDIT_FLAGS="-D${EDIT_FLAGS} -DINTRO_EDIT=1")
+target_link_libraries(intro-edit PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(intro-edit PRIVATE ${WARNINGS})
 
 # ---- the Win32 exes: this file again, with the MinGW toolchain -------------------------------

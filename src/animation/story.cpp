@@ -3,6 +3,7 @@
 // and the direction's events. At first use they are merged into the one animation: a keyframe
 // on a grid fine enough for the walk (and two at every cut), each holding the whole pose.
 #include "animation/story.h"
+#include "animation/story_stream.h" // what story_data.h's values are written in
 #include "animation/walk.h"
 #include "content/lights.h"
 #include "content/tempo.h"
@@ -11,28 +12,34 @@
 
 namespace {
 
-struct StoryBeatMark {
-    const char* name;
-    int eighths;
-};
-
-// What story_data.h's values are written in (its macros quantise at compile time, so a value
-// that does not fit the stream's byte is a compile error at story.txt's line).
-#define KEY(dt, n) (signed char)(dt), (signed char)(n)
-#define CUT(dt, n) (signed char)(dt), (signed char)((n) | 0x80)
-#define QUANT(v)   int((v) >= 0 ? (v) + 0.5f : (v)-0.5f)
-#define P(m)       QUANT((m) / ANIM_POSITION_UNIT)
-#define A(deg)     QUANT((deg)*128.f / 180.f) // -180 <= deg < 180
-enum { PX = 1, PY = 2, PZ = 4, RX = 8, RY = 16, RZ = 32 };
-
 #include "story_data.h" // generated at build time from story.txt
 
 static_assert(STORY_BPM == TEMPO_BPM && STORY_BEATS_PER_BAR == BEATS_PER_BAR,
               "story.txt's tempo line must be src/content/tempo.h's");
 
+#if !INTRO_EDIT
 const float DURATION = STORY_LENGTH_EIGHTHS * ANIM_TIME_UNIT;
 const int EVENT_COUNT = sizeof story_events / 3;
 const int BEAT_COUNT = sizeof story_beat_marks / sizeof story_beat_marks[0];
+const int BEAT_CAPACITY = BEAT_COUNT;
+#define STORY_KEY_BYTES int(sizeof story_keys)
+#else
+// build/intro-edit reloads the story (story_edit_load): the same names, read through the data
+// in force, which starts as the build's.
+StoryData edit_story = {story_keys,       int(sizeof story_keys), story_events,
+                        int(sizeof story_events / 3), story_beat_marks,
+                        int(sizeof story_beat_marks / sizeof story_beat_marks[0]),
+                        STORY_LENGTH_EIGHTHS, story_walk_parameters};
+const int BEAT_CAPACITY = 256;
+#define story_keys            edit_story.keys
+#define STORY_KEY_BYTES       edit_story.key_bytes
+#define story_events          edit_story.events
+#define story_beat_marks      edit_story.beats
+#define story_walk_parameters edit_story.walk_parameters
+#define EVENT_COUNT           edit_story.event_count
+#define BEAT_COUNT            edit_story.beat_count
+#define DURATION              (edit_story.length_eighths * ANIM_TIME_UNIT)
+#endif
 const int CUTS_MAX = 32;
 
 Animation story; // zero until built (POD: no constructor runs)
@@ -80,7 +87,7 @@ void build()
     head_bind = glm::vec3(bind_world[J_HEAD][3]);
 
     AnimationTracks tracks;
-    animation_decode(story_keys, sizeof story_keys, start, tracks);
+    animation_decode(story_keys, STORY_KEY_BYTES, start, tracks);
     // The instants where the picture jumps: the stream's cuts and the changes of view.
     for (int i = 0; i < tracks.cut_count; ++i) add_cut(tracks.cut_times[i]);
     float t = 0;
@@ -140,7 +147,7 @@ const Animation& story_animation()
 
 float story_duration() { return DURATION; }
 int story_keyframe_count() { return story_animation().keyframe_count; }
-int animation_data_bytes() { return int(sizeof story_keys + sizeof story_events); }
+int animation_data_bytes() { return STORY_KEY_BYTES + EVENT_COUNT * 3; }
 
 const Walk& story_walk()
 {
@@ -153,7 +160,7 @@ const Walk& story_walk()
 
 int story_beats(const StoryBeat** out)
 {
-    static StoryBeat beats[BEAT_COUNT];
+    static StoryBeat beats[BEAT_CAPACITY];
     for (int b = 0; b < BEAT_COUNT; ++b)
         beats[b] = {story_beat_marks[b].name, story_beat_marks[b].eighths * ANIM_TIME_UNIT};
     *out = beats;
@@ -175,6 +182,19 @@ int story_credits(const char* const (**credits)[2])
     *credits = story_credit_lines;
     return STORY_CREDIT_COUNT;
 }
+
+#if INTRO_EDIT
+void story_edit_load(const StoryData& data)
+{
+    edit_story = data;
+    if (edit_story.beat_count > BEAT_CAPACITY) edit_story.beat_count = BEAT_CAPACITY;
+    delete[] story.keyframes; // rebuilt at the next use, with the cuts and the walk
+    story = Animation();
+    cut_count = 0;
+    walk = Walk();
+    walk_ready = false;
+}
+#endif
 
 void story_pose(float time, JointPose* pose)
 {

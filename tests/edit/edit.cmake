@@ -1,6 +1,6 @@
 # build/intro-edit on Xvfb (tests/edit/edit_test.py): each test starts its own Xvfb; they run one
 # at a time (the shader reload is timed).
-foreach(what keys shader song cli)
+foreach(what keys shader song story cli)
     add_test(NAME edit_${what} COMMAND ${HOST_PYTHON} ${T}/edit/edit_test.py ${what} ${CMAKE_BINARY_DIR})
     set_tests_properties(edit_${what} PROPERTIES RESOURCE_LOCK edit TIMEOUT 120)
 endforeach()

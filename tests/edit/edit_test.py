@@ -10,6 +10,8 @@
                               (WM_DELETE_WINDOW) exits 0
   edit_test.py song   BUILD   touching the song's text re-renders it (stderr) and the process
                               keeps running; a broken song is a one-line songc error, no reload
+  edit_test.py story  BUILD   a beat added to a copy of story.txt: after the reload `]` lands on
+                              it; a broken line is a one-line error naming story.txt's line
   edit_test.py cli    BUILD   a missing --shaders folder: one line, exit 2
 """
 import os
@@ -278,6 +280,68 @@ def wait_for(edit, text, timeout):
         time.sleep(0.2)
 
 
+def story(build):
+    """A beat added to a copy of story.txt: once the story reloads, `]` from 10 s lands on it
+    (11 s) rather than on the next beat of the build's story (orbit_high, 14 s), and the window
+    shows what the runner renders at 11 s (the beat moves no key). A broken line is storyc's
+    one-line error and leaves the timeline as it was."""
+    folder = tempfile.mkdtemp()
+    text = os.path.join(folder, "story.txt")
+    shutil.copy(os.path.join(ROOT, "src", "animation", "story.txt"), text)
+    with open(text) as f:
+        original = f.read()
+
+    def with_beat(extra=""):
+        """The story with `5:2 beat edit_test_mark` (and `extra` under it) where time allows."""
+        lines = original.split("\n")
+        for i, line in enumerate(lines):
+            m = re.match(r"^(\d+)(?::([\d.]+))?\s", line)
+            if m and int(m.group(1)) * 4 + float(m.group(2) or 0) > 22:
+                return "\n".join(lines[:i] + ["5:2     beat edit_test_mark" + extra] + lines[i:])
+        fail("story.txt has no line after 5:2")
+    out = tempfile.mkdtemp()
+    subprocess.run([os.path.join(build, "intro-headless"), "render", "--size", SIZE, "--time", "11",
+                    "--time", "14", "--out", out], check=True, stdout=subprocess.DEVNULL)
+    at = {t: golden.load_rgb(os.path.join(out, f"intro_egl_{SIZE}_{t}.000.png")) for t in (11, 14)}
+    shutil.rmtree(out)
+    max_abs, min_psnr = tolerance()
+
+    def shows(image, t):
+        d, psnr = golden.difference(image, at[t])
+        print(f"  against {t} s: max abs {d}, PSNR {psnr:.2f} dB")
+        return golden.within(max_abs, min_psnr, d, psnr)
+
+    with Display() as display:
+        edit = Edit(build, display, "--story", text, "--paused", "--time", "10")
+        edit.keys("Tab", "bracketright")
+        print("`]` from 10 s with the build's story:")
+        if not shows(edit.shot(1.0), 14):
+            fail("`]` from 10 s does not land on orbit_high (14 s)")
+        with open(text, "w") as f:
+            # A joint the rig lacks: storyc passes it on, the C++ compiler refuses it at the
+            # text's line (storyc's #line), as the build would.
+            broken = with_beat("  key\n        bogus_joint  x 1")
+            f.write(broken)
+        bad_line = broken.split("\n").index("        bogus_joint  x 1") + 1
+        wait_for(edit, "story not reloaded: ", 30)
+        line = [l for l in edit.stderr().splitlines() if "story not reloaded" in l][-1]
+        print(f"stderr: {line}")
+        if f"story.txt:{bad_line}:" not in line:
+            fail(f"the error does not name story.txt:{bad_line}")
+        with open(text, "w") as f:
+            f.write(with_beat())
+        wait_for(edit, "story reloaded in", 30)
+        print("stderr:", [l for l in edit.stderr().splitlines() if "story reloaded in" in l][0])
+        edit.keys("Home", "Right", "Right", "Right", "Right", "Right", "Right", "Right", "Right",
+                  "Right", "Right", "bracketright")
+        print("`]` from 10 s with the reloaded story:")
+        if not shows(edit.shot(1.0), 11):
+            fail("after the reload `]` from 10 s does not land on the new beat at 11 s")
+        edit.keys("Escape")
+        edit.expect_exit(0, 3, "Escape")
+    shutil.rmtree(folder)
+
+
 def cli(build):
     missing = os.path.join(tempfile.gettempdir(), "no-such-shaders-folder")
     r = subprocess.run([os.path.join(build, "intro-edit"), "--shaders", missing],
@@ -290,7 +354,7 @@ def cli(build):
 
 
 if __name__ == "__main__":
-    tests = {"keys": keys, "shader": shader, "song": song, "cli": cli}
+    tests = {"keys": keys, "shader": shader, "song": song, "story": story, "cli": cli}
     if len(sys.argv) != 3 or sys.argv[1] not in tests:
         sys.exit(f"usage: edit_test.py {'|'.join(tests)} BUILD_DIR")
     tests[sys.argv[1]](os.path.abspath(sys.argv[2]))

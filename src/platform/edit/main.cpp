@@ -589,6 +589,7 @@ int main(int argc, char** argv)
         }
     }
     sound_close();
+    story_file_close();
     SDL_GL_DeleteContext(context);
     SDL_DestroyWindow(window);
     SDL_Quit();

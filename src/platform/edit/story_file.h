@@ -6,3 +6,4 @@
 void story_file_watch(const std::string& path);
 // A line for the overlay when the text changed (reloaded, or why not), else "".
 std::string story_file_poll();
+void story_file_close(); // waits for a recompile in flight
