@@ -3,6 +3,7 @@
 // "Editing the intro"). Linux, SDL2 for the window, input and sound; nothing here is in the exe.
 #include "animation/story.h"
 #include "animation/walk.h"
+#include "content/font.h"
 #include "content/tempo.h"
 #include "core/edit.h"
 #include "core/intro.h"
@@ -27,7 +28,7 @@ namespace {
 
 const int EXIT_USAGE = 2, EXIT_NO_GL = 3;
 const double FRAME_STEP = 1.0 / 60; // ctrl+left/right
-const float TEXT_HEIGHT = 0.032f;   // overlay lines: cap height as a share of the box
+const float TEXT_HEIGHT = 0.026f;   // overlay lines: cap height as a share of the box
 
 struct Options {
     std::string shaders = INTRO_SOURCE_DIR "/shaders";
@@ -461,6 +462,19 @@ void draw_overlay()
     if (!ed.message.empty() && SDL_GetTicks() / 1000.0 < ed.message_until &&
         lines.size() < OVERLAY_TEXT_MAX)
         add_line(lines, ed.message, OVERLAY_STYLE_CARD);
+    // A dark panel behind the lines: they stay legible over the picture and the story's own
+    // text (the robot's view HUD sits in the same corner).
+    Viewport box = intro::edit_box();
+    size_t longest = 0;
+    for (const OverlayText& t : lines) longest = t.length > int(longest) ? t.length : longest;
+    float cap = TEXT_HEIGHT * box.height, advance = cap * FONT_ADVANCE / FONT_HEIGHT;
+    int top = box.y + int((lines[0].y + TEXT_HEIGHT * 1.5f) * box.height);
+    int bottom = box.y + int((lines.back().y - TEXT_HEIGHT * 0.6f) * box.height);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.Enable(GL_SCISSOR_TEST);
+    fill(box.x, bottom, int(0.035f * box.width + longest * advance), top - bottom, 0.02f, 0.025f,
+         0.03f);
+    gl.Disable(GL_SCISSOR_TEST);
     intro::edit_draw_text(lines.data(), int(lines.size()));
     draw_timeline();
 }
