@@ -558,6 +558,7 @@ int main(int argc, char** argv)
         Uint64 now = SDL_GetPerformanceCounter();
         double dt = double(now - last) / SDL_GetPerformanceFrequency();
         last = now;
+        move_free_camera(dt < 1 ? dt : 1); // metres per second of the wall clock, slow frames too
         if (dt > 0.25) dt = 0.25; // a stall (a reload) is no jump in the timeline
         if (ed.playing && !ed.scrubbing) {
             ed.time += dt;
@@ -565,7 +566,6 @@ int main(int argc, char** argv)
                 ed.time = ed.loop_from;
             if (ed.time >= ed.duration) ed.time = ed.duration, ed.playing = false;
         }
-        move_free_camera(dt);
         double wall = SDL_GetTicks() / 1000.0;
         if (wall >= next_poll) { // files: ten looks a second (a reload within 0.5 s of a save)
             next_poll = wall + 0.1;
