@@ -66,11 +66,11 @@ class Display:
 class Edit:
     """intro-edit running on a display; its stderr collected in a file."""
 
-    def __init__(self, build, display, *args):
+    def __init__(self, build, display, *args, size=SIZE):
         self.env = display.env
         self.err_path = tempfile.mktemp(suffix=".stderr")
         self.err = open(self.err_path, "w")
-        self.proc = subprocess.Popen([os.path.join(build, "intro-edit"), "--size", SIZE, *args],
+        self.proc = subprocess.Popen([os.path.join(build, "intro-edit"), "--size", size, *args],
                                      env=self.env, stdout=subprocess.PIPE, stderr=self.err)
         t0 = time.time()
         while "intro-edit: ready" not in self.stderr():
@@ -170,7 +170,10 @@ def shader(build):
             f.write(text)
 
     with Display() as display:
-        edit = Edit(build, display, "--shaders", copy, "--paused", "--time", "14")
+        # A small window: the reload is timed, and a frame of llvmpipe on a loaded machine is
+        # most of what the time is spent on (the save is seen at the next frame's start, the
+        # new shader shows at the end of the one after).
+        edit = Edit(build, display, "--shaders", copy, "--paused", "--time", "14", size="320x180")
         edit.keys("Tab")
         before = edit.shot(1.0)
         # A colour: red at full. The program says when the first frame with the new shader was

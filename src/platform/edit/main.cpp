@@ -559,7 +559,7 @@ int main(int argc, char** argv)
         double dt = double(now - last) / SDL_GetPerformanceFrequency();
         last = now;
         move_free_camera(dt < 1 ? dt : 1); // metres per second of the wall clock, slow frames too
-        if (dt > 0.25) dt = 0.25; // a stall (a reload) is no jump in the timeline
+        if (dt > 0.25) dt = 0.25;          // a stall (a reload) is no jump in the timeline
         if (ed.playing && !ed.scrubbing) {
             ed.time += dt;
             if (ed.loop && (ed.time >= ed.loop_to || ed.time < ed.loop_from))

@@ -299,6 +299,25 @@ bool rebuild(Program& p)
     return true;
 }
 
+// A program from the embedded texts alone (no reload): the fallback.
+bool build_embedded(unsigned program, const char* vertex, const char* fragment, const char* what)
+{
+    const char* texts[2] = {vertex, fragment};
+    const GLenum KINDS[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+    for (int s = 0; s < 2; ++s) {
+        if (!texts[s]) continue;
+        unsigned shader = gl.CreateShader(KINDS[s]);
+        gl.ShaderSource(shader, 1, &texts[s], 0);
+        gl.CompileShader(shader);
+        gl.AttachShader(program, shader);
+        delete_shader(shader);
+    }
+    std::string error;
+    if (linked(program, error, what)) return true;
+    report(error);
+    return false;
+}
+
 } // namespace
 
 unsigned edit_program(const char* vertex, const char* fragment)
@@ -306,24 +325,16 @@ unsigned edit_program(const char* vertex, const char* fragment)
     load_entry_points();
     Program p = {gl.CreateProgram(), {file_of(vertex), fragment ? file_of(fragment) : -1}, {}};
     if (p.stage[0] < 0 || (fragment && p.stage[1] < 0)) {
-        report("a program's embedded text matches no file of shaders/ (rebuild intro-edit)");
-        return 0;
+        // A text that is no stage file of shaders/ (composed in C++, say): built as the exe
+        // builds it, without reload.
+        fprintf(stderr, "intro-edit: a program's text matches no file of shaders/: it does not "
+                        "reload\n");
+        return build_embedded(p.id, vertex, fragment, "a program") ? p.id : 0;
     }
     if (!rebuild(p)) {
         // The files on disk do not build: start from the embedded text (the build's own
         // shaders/), and rebuild from disk at the next save.
-        const char* texts[2] = {vertex, fragment};
-        const GLenum KINDS[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
-        for (int s = 0; s < 2; ++s) {
-            if (!texts[s]) continue;
-            unsigned shader = gl.CreateShader(KINDS[s]);
-            gl.ShaderSource(shader, 1, &texts[s], 0);
-            gl.CompileShader(shader);
-            gl.AttachShader(p.id, shader);
-            delete_shader(shader);
-        }
-        std::string error;
-        if (!linked(p.id, error, program_name(p))) return 0;
+        if (!build_embedded(p.id, vertex, fragment, program_name(p).c_str())) return 0;
         p.files.push_back(folder + "/" + FILES[p.stage[0]].name);
         if (p.stage[1] >= 0) p.files.push_back(folder + "/" + FILES[p.stage[1]].name);
         watch(p.files);
