@@ -48,6 +48,17 @@ int command_render(int argc, char** argv)
         return usage_error("unexpected argument " + options.positional[0]);
     if (!options.has_size) return usage_error("render needs --size WxH");
     if (options.times.empty()) return usage_error("render needs at least one --time T");
+    // One file per instant: two instants that round to the same name would overwrite.
+    std::vector<std::string> names;
+    for (float time : options.times) {
+        char name[256];
+        snprintf(name, sizeof name, "/%s_%s_%dx%d_%.3f.png", options.scene->name,
+                 backend_name(options.backend), options.width, options.height, time);
+        if (std::find(names.begin(), names.end(), name) != names.end())
+            return usage_error("two --time values give the same file name " +
+                               std::string(name + 1) + " (names keep three decimals)");
+        names.push_back(name);
+    }
     std::string error;
     if (!ensure_output_dir(options.out, error)) return usage_error(error);
     if (int code = start_session(options, nullptr, nullptr)) return code;
@@ -56,16 +67,19 @@ int command_render(int argc, char** argv)
     if (problems)
         fprintf(stderr,
                 "intro-headless: GL errors or performance warnings in the precalc (above)\n");
-    for (float time : options.times) {
-        render_rgb(time, options.width, options.height, rgb);
-        char name[256];
-        snprintf(name, sizeof name, "/%s_%s_%dx%d_%.3f.png", options.scene->name,
-                 backend_name(options.backend), options.width, options.height, time);
+    for (size_t i = 0; i < options.times.size(); ++i) {
+        const std::string& name = names[i];
+        float time = options.times[i];
+        if (!render_rgb(time, options.width, options.height, rgb)) {
+            fprintf(stderr, "intro-headless: out of GL memory rendering %dx%d\n", options.width,
+                    options.height);
+            return EXIT_FAILED;
+        }
         if (!write_png(options.out + name, options.width, options.height, rgb.data(), error)) {
             fprintf(stderr, "intro-headless: %s\n", error.c_str());
             return EXIT_FAILED;
         }
-        printf("%s%s\n", options.out.c_str(), name);
+        printf("%s%s\n", options.out.c_str(), name.c_str());
         if (options.gl_debug && gl_debug_problems() > problems) {
             fprintf(stderr, "intro-headless: GL errors or performance warnings at t=%.3f (above)\n",
                     time);

@@ -11,6 +11,7 @@
 // so the side faces appear upright as seen from the probe point.
 #include "config.h"
 #include "platform/headless/image.h"
+#include "platform/headless/output_file.h"
 #include "platform/headless/runner.h"
 #include "gl/gl_util.h"
 #include <stdio.h>
@@ -71,6 +72,11 @@ int command_dump(int argc, char** argv)
     if (options.out.empty()) return usage_error("dump needs --out");
     std::string error;
     if (what != "brdf-lut" && !ensure_output_dir(options.out, error)) return usage_error(error);
+    // A file that cannot be written is a bad command line, found before the precalc.
+    if (what == "brdf-lut") {
+        error = output_problem(options.out, false, nullptr);
+        if (!error.empty()) return usage_error(error);
+    }
     if (int code = start_session(options, nullptr, nullptr)) return code;
     const IblMaps& l = intro::lighting();
     bool ok;

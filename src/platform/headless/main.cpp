@@ -2,6 +2,7 @@
 #include "platform/headless/runner.h"
 #include <stdio.h>
 #include <string.h>
+#include <new>
 
 namespace {
 
@@ -46,7 +47,18 @@ int main(int argc, char** argv)
         print_usage(stdout);
         return EXIT_OK;
     }
-    for (const Command& c : commands)
-        if (!strcmp(argv[1], c.name)) return c.run(argc, argv);
+    for (const Command& c : commands) {
+        if (strcmp(argv[1], c.name)) continue;
+        int code;
+        try {
+            code = c.run(argc, argv);
+        } catch (const std::bad_alloc&) {
+            // A size the machine cannot hold: a message, not an abort().
+            fprintf(stderr, "intro-headless: out of memory (%s)\n", c.name);
+            code = EXIT_FAILED;
+        }
+        if (code != EXIT_OK) remove_created_output_dir();
+        return code;
+    }
     return usage_error(std::string("unknown command '") + argv[1] + "' (try --help)");
 }

@@ -2,7 +2,9 @@
 #include "core/log.h"
 #include "gl/gl_util.h"
 #include "platform/headless/gl_debug.h"
+#include "render/viewport.h"
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,22 +13,54 @@
 
 namespace {
 
+// A decimal number as people write it: optional sign, digits, optional fraction and exponent.
+// strtof alone would also take leading blanks, hex ("0x10" = 16), "nan" and "inf".
+bool decimal_syntax(const char* text)
+{
+    const char* p = text;
+    if (*p == '+' || *p == '-') ++p;
+    int digits = 0;
+    while (*p >= '0' && *p <= '9') ++p, ++digits;
+    if (*p == '.')
+        for (++p; *p >= '0' && *p <= '9'; ++p) ++digits;
+    if (!digits) return false;
+    if (*p == 'e' || *p == 'E') {
+        ++p;
+        if (*p == '+' || *p == '-') ++p;
+        if (!(*p >= '0' && *p <= '9')) return false;
+        while (*p >= '0' && *p <= '9') ++p;
+    }
+    return *p == 0;
+}
+
+// A finite number; underflow (1e-50) reads as 0, overflow is refused. -0 reads as 0 (it would
+// otherwise name a file "_-0.000.png").
 bool parse_float(const char* text, float& value)
 {
-    char* end = nullptr;
-    errno = 0;
-    value = strtof(text, &end);
-    return end != text && *end == 0 && errno == 0;
+    if (!decimal_syntax(text)) return false;
+    double number = strtod(text, nullptr);
+    if (!isfinite(number) || !isfinite(float(number))) return false;
+    value = float(number);
+    if (value == 0) value = 0;
+    return true;
+}
+
+// Digits only (no sign, no blanks), at most 9 of them.
+bool parse_dimension(const char*& p, long& value)
+{
+    const char* start = p;
+    value = 0;
+    while (*p >= '0' && *p <= '9' && p - start < 9) value = value * 10 + (*p++ - '0');
+    return p > start && !(*p >= '0' && *p <= '9');
 }
 
 bool parse_size(const char* text, int& width, int& height)
 {
-    char* end = nullptr;
-    long w = strtol(text, &end, 10);
-    if (end == text || (*end != 'x' && *end != 'X')) return false;
-    const char* rest = end + 1;
-    long h = strtol(rest, &end, 10);
-    if (end == rest || *end != 0) return false;
+    const char* p = text;
+    long w = 0, h = 0;
+    if (!parse_dimension(p, w) || (*p != 'x' && *p != 'X')) return false;
+    ++p;
+    if (!parse_dimension(p, h) || *p != 0) return false;
     if (w <= 0 || h <= 0 || w > 8192 || h > 8192) return false;
     width = int(w);
     height = int(h);
@@ -92,10 +126,19 @@ bool parse_options(int argc, char** argv, int first, const char* allowed, Option
             if (!parse_size(value, options.width, options.height))
                 return usage_error(std::string("bad size '") + value + "': want WxH, each 1..8192"),
                        false;
+            // The intro draws into the 16:9 box inside the frame: a frame too thin for any
+            // box would be all black bars.
+            Viewport box = letterbox(Viewport{0, 0, options.width, options.height});
+            if (box.width <= 0 || box.height <= 0)
+                return usage_error(std::string("size ") + value +
+                                   " is too thin to hold any 16:9 picture"),
+                       false;
             options.has_size = true;
         } else if (option == "--time") {
             if (!parse_float(value, number))
-                return usage_error(std::string("bad time '") + value + "'"), false;
+                return usage_error(std::string("bad time '") + value +
+                                   "': want seconds as a decimal number"),
+                       false;
             if (number < 0 || number > intro::duration()) {
                 char text[128];
                 snprintf(text, sizeof text, "time %s is outside the timeline [0, %.3f]", value,
@@ -111,17 +154,27 @@ bool parse_options(int argc, char** argv, int first, const char* allowed, Option
                 return usage_error(std::string("bad frame count '") + value + "'"), false;
             options.frames = int(number);
         } else if (option == "--fps") {
-            if (!parse_float(value, number) || number <= 0 || number > 1000)
-                return usage_error(std::string("bad fps '") + value + "': want 1..1000"), false;
+            if (!parse_float(value, number) || !(number > 0) || number > 1000)
+                return usage_error(std::string("bad fps '") + value +
+                                   "': want a rate above 0, at most 1000"),
+                       false;
             options.fps = number;
         } else if (option == "--from" || option == "--to") {
-            if (!parse_float(value, number) || number < 0 || number > intro::duration())
+            if (!parse_float(value, number))
+                return usage_error("bad " + option + " '" + value +
+                                   "': want seconds as a decimal number"),
+                       false;
+            if (number < 0 || number > intro::duration())
                 return usage_error(option + " '" + value + "' is outside the timeline"), false;
             (option == "--from" ? options.from : options.to) = number;
         }
     }
     return true;
 }
+
+namespace {
+std::string created_output_dir; // made by ensure_output_dir in this run
+} // namespace
 
 bool ensure_output_dir(const std::string& dir, std::string& error)
 {
@@ -130,9 +183,12 @@ bool ensure_output_dir(const std::string& dir, std::string& error)
         return false;
     }
     struct stat st;
-    if (stat(dir.c_str(), &st) != 0 && mkdir(dir.c_str(), 0777) != 0) {
-        error = "cannot create output folder " + dir + ": " + strerror(errno);
-        return false;
+    if (stat(dir.c_str(), &st) != 0) {
+        if (mkdir(dir.c_str(), 0777) != 0) {
+            error = "cannot create output folder " + dir + ": " + strerror(errno);
+            return false;
+        }
+        created_output_dir = dir;
     }
     if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
         error = dir + " is not a folder";
@@ -145,6 +201,13 @@ bool ensure_output_dir(const std::string& dir, std::string& error)
     return true;
 }
 
+void remove_created_output_dir()
+{
+    if (!created_output_dir.empty()) rmdir(created_output_dir.c_str()); // only if still empty
+}
+
+volatile sig_atomic_t runner_interrupted = 0;
+
 int start_session(const Options& options, ProgressFn progress, void* user)
 {
     log_sink = log_to_stderr;
@@ -156,8 +219,11 @@ int start_session(const Options& options, ProgressFn progress, void* user)
     }
     if (options.gl_debug) gl_debug_install();
     if (!intro::init(*options.scene, progress, user)) {
-        fprintf(stderr, "intro-headless: precalc failed (%s back end)\n",
-                backend_name(options.backend));
+        if (runner_interrupted) // the progress callback stopped it: not a failure of the precalc
+            fprintf(stderr, "intro-headless: interrupted during precalc\n");
+        else
+            fprintf(stderr, "intro-headless: precalc failed (%s back end)\n",
+                    backend_name(options.backend));
         return EXIT_FAILED;
     }
     return EXIT_OK;
@@ -165,8 +231,9 @@ int start_session(const Options& options, ProgressFn progress, void* user)
 
 void end_session(const Options& options) { backend_destroy(options.backend); }
 
-void render_rgb(float time, int width, int height, std::vector<unsigned char>& rgb)
+bool render_rgb(float time, int width, int height, std::vector<unsigned char>& rgb)
 {
+    while (gl.GetError() != GL_NO_ERROR) {} // only this frame's errors count below
     RenderTarget target = gl_render_target(GL_RGBA8, width, height, false);
     gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     Viewport all = {0, 0, width, height};
@@ -175,4 +242,6 @@ void render_rgb(float time, int width, int height, std::vector<unsigned char>& r
     gl_read_rgb_top_down(width, height, rgb.data());
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_render_target_free(target);
+    // A target the driver could not allocate renders nothing: say so instead of a black frame.
+    return gl.GetError() != GL_OUT_OF_MEMORY;
 }

@@ -3,6 +3,7 @@
 #include "core/intro.h"
 #include "scenes/scene.h"
 #include "platform/headless/backend.h"
+#include <signal.h>
 #include <string>
 #include <vector>
 
@@ -35,11 +36,18 @@ int usage_error(const std::string& message);
 int start_session(const Options& options, ProgressFn progress, void* user);
 void end_session(const Options& options);
 
-// Renders instant `time` into an offscreen RGB8 image, rows top-down.
-void render_rgb(float time, int width, int height, std::vector<unsigned char>& rgb);
+// Set by a command's signal handler (video): start_session then reports an interruption, not
+// a failed precalc.
+extern volatile sig_atomic_t runner_interrupted;
+
+// Renders instant `time` into an offscreen RGB8 image, rows top-down. False when GL ran out of
+// memory (the image is then not the frame).
+bool render_rgb(float time, int width, int height, std::vector<unsigned char>& rgb);
 
 // Checks that `dir` is a writable folder (creating it if missing).
 bool ensure_output_dir(const std::string& dir, std::string& error);
+// A run that fails removes the folder ensure_output_dir created, if it is still empty.
+void remove_created_output_dir();
 
 int command_render(int argc, char** argv);
 int command_bench(int argc, char** argv);

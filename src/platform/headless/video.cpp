@@ -10,6 +10,7 @@
 #include "platform/headless/runner.h"
 #include "audio/dsp.h"
 #include "audio/soundtrack.h"
+#include "platform/headless/output_file.h"
 #include "gl/gl_util.h"
 #include <algorithm>
 #include <chrono>
@@ -33,7 +34,8 @@ namespace {
 
 const int EXIT_NO_FFMPEG = 3; // same code as a missing GL context: a needed tool is missing
 
-volatile sig_atomic_t interrupted = 0;
+// The signal that came in (runner.h: start_session reads it too).
+volatile sig_atomic_t& interrupted = runner_interrupted;
 
 void on_signal(int signal_number) { interrupted = signal_number; }
 
@@ -161,21 +163,19 @@ int command_video(int argc, char** argv)
     long frames = lround((to - from) * options.fps);
     if (frames < 1) return usage_error("the span --from .. --to holds no frame at this --fps");
 
-    // The output: a temporary file beside the final name (same folder, so rename is atomic).
-    struct stat st;
-    if (stat(options.out.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-        return usage_error(options.out + " is a folder; --out wants a file name");
+    // The output: a temporary file beside the final name (same folder, so rename is atomic);
+    // a symlink is followed so that it stays a link. ffmpeg's faststart rewrites the file, so
+    // a FIFO or a device cannot take an MP4: refused (output_file.h).
     Capture capture;
-    capture.final_path = options.out;
-    std::string temp = options.out + ".XXXXXX.part";
+    std::string problem = output_problem(options.out, true, &capture.final_path);
+    if (!problem.empty()) return usage_error(problem);
+    std::string temp = capture.final_path + ".XXXXXX.part";
     std::vector<char> name(temp.begin(), temp.end());
     name.push_back(0);
     int temp_fd = mkstemps(name.data(), 5);
     if (temp_fd < 0) return usage_error("cannot write " + options.out + ": " + strerror(errno));
     capture.temp_path = name.data();
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(temp_fd, 0666 & ~mask); // the finished file gets ordinary permissions
+    fchmod(temp_fd, output_mode()); // the finished file gets ordinary permissions
     close(temp_fd);
 
     std::string ffmpeg_path = find_on_path("ffmpeg");
