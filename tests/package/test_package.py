@@ -3,7 +3,7 @@
 
     test_package.py CASE --runner BUILD/intro-headless --source ROOT --work DIR
 
-CASE is one of: capture, bad_args, no_ffmpeg, interrupt, package, package_video.
+CASE is one of: capture, bad_args, no_ffmpeg, interrupt, package, package_video, safety.
 Each case works in its own folder under --work and prints what it measured.
 """
 import argparse
@@ -303,7 +303,9 @@ def check_package(args, work, video):
     zip_path = os.path.join(work, "test.zip")
     check(result.stdout.strip() == zip_path, "printed %r, want %s" % (result.stdout.strip(), zip_path))
     want = ["test.exe", "test-unpacked.exe", "test.nfo", "test.png"] + (["test-1080p60.mp4"] if video else [])
-    check(sorted(os.listdir(out)) == sorted(want), "package holds %s, want %s" % (sorted(os.listdir(out)), sorted(want)))
+    check(sorted(os.listdir(out)) == sorted(want + [".tools-package"]),
+          "package holds %s, want %s and the marker" % (sorted(os.listdir(out)), sorted(want)))
+    check(sorted(os.listdir(work)) == ["compo", "test.zip"], "left beside the package: %s" % os.listdir(work))
     for name, source in (("test.exe", "intro.exe"), ("test-unpacked.exe", "intro-fallback.exe")):
         with open(os.path.join(out, name), "rb") as a, open(os.path.join(build, source), "rb") as b:
             check(a.read() == b.read(), "%s differs from build/%s" % (name, source))
@@ -344,7 +346,188 @@ def case_package_video(args, work):
     check_package(args, work, True)
 
 
-CASES = {"capture": case_capture, "bad_args": case_bad_args, "no_ffmpeg": case_no_ffmpeg,
+# ---- tools/package's safety (issue 16): nothing deleted it did not make, nothing half-written --
+
+FAKE_RUNNER = r"""#!/usr/bin/python3
+# A stand-in for intro-headless: FAKE_MODE picks how it behaves (see test_package.py).
+import os, sys, time
+mode = os.environ.get("FAKE_MODE", "good")
+command = sys.argv[1]
+if command == "info":
+    if mode == "silent-info": sys.exit(0)
+    if mode == "garbage-info": print("<html>not json</html>"); sys.exit(0)
+    if mode == "no-duration": print('{"scene": "intro"}'); sys.exit(0)
+    print('{"scene": "intro", "duration": 80.0}'); sys.exit(0)
+if command == "render":
+    out = sys.argv[sys.argv.index("--out") + 1]
+    if mode == "fail-render": print("fake: render failed", file=sys.stderr); sys.exit(1)
+    if mode == "crash-render": os.kill(os.getpid(), 11)
+    if mode == "slow-render":
+        os.makedirs(out, exist_ok=True); open(os.path.join(out, "started"), "w").close()
+        time.sleep(60)
+    os.makedirs(out, exist_ok=True)
+    if mode == "silent-render": sys.exit(0)
+    path = os.path.join(out, "intro_egl_1920x1080_10.000.png")
+    with open(path, "wb") as f: f.write(b"\x89PNG\r\n\x1a\n" + os.environ.get("FAKE_TAG", "").encode())
+    print(path); sys.exit(0)
+sys.exit(2)
+"""
+
+
+def fake_build(work):
+    build = os.path.join(work, "fake-build")
+    os.makedirs(build)
+    for name, data in (("intro.exe", b"MZ packed"), ("intro-fallback.exe", b"MZ fallback")):
+        with open(os.path.join(build, name), "wb") as f:
+            f.write(data)
+    runner = os.path.join(build, "intro-headless")
+    with open(runner, "w") as f:
+        f.write(FAKE_RUNNER)
+    os.chmod(runner, 0o755)
+    return build
+
+
+def snapshot(folder):
+    """Every path under `folder` with its kind and content: what a run must not change."""
+    state = {}
+    for parent, dirs, files in os.walk(folder):
+        for d in dirs:
+            state[os.path.relpath(os.path.join(parent, d), folder)] = "dir"
+        for f in files:
+            path = os.path.join(parent, f)
+            with open(path, "rb") as stream:
+                state[os.path.relpath(path, folder)] = stream.read()
+    return state
+
+
+def case_safety(args, work):
+    """tools/package never deletes what it did not make and never leaves a half-written package."""
+    tool = os.path.join(os.path.abspath(args.source), "tools", "package")
+    build = fake_build(work)
+    home = os.path.join(work, "home")
+    os.makedirs(os.path.join(home, "documents"))
+    with open(os.path.join(home, "documents", "thesis.txt"), "w") as f:
+        f.write("years of work")
+    a_file = os.path.join(work, "a-file")
+    with open(a_file, "w") as f:
+        f.write("keep me")
+    env = dict(os.environ, HOME=home)
+
+    def package(*options, mode="good", tag="", cwd=None):
+        return run([tool, "--build", build] + list(options), cwd=cwd,
+                   env=dict(env, FAKE_MODE=mode, FAKE_TAG=tag))
+
+    # Refusals: exit 2, one line naming the problem, nothing changed anywhere under work/.
+    refusals = [
+        ("--out . (a folder with files)", ["--out", "."], "not empty"),
+        ("--out ~", ["--out", home], "not empty"),
+        ("--out the home's documents", ["--out", os.path.join(home, "documents")], "not empty"),
+        ("--out a file", ["--out", a_file], "not a folder"),
+        ("--out inside a file", ["--out", os.path.join(a_file, "compo")], "does not exist"),
+        ("--out under a missing folder", ["--out", os.path.join(work, "no", "such")], "does not exist"),
+        ("--name a/b", ["--out", os.path.join(work, "p"), "--name", "a/b"], "--name"),
+        ("--name ../escaped", ["--out", os.path.join(work, "p"), "--name", "../escaped"], "--name"),
+        ("--name with non-ASCII", ["--out", os.path.join(work, "p"), "--name", "\u00fc nicode"], "--name"),
+        ("--name empty", ["--out", os.path.join(work, "p"), "--name", ""], "--name"),
+        ("--name -x", ["--out", os.path.join(work, "p"), "--name=-x"], "--name"),
+        ("--shot-time nan", ["--out", os.path.join(work, "p"), "--shot-time", "nan"], "finite"),
+        ("--video-to inf", ["--out", os.path.join(work, "p"), "--video", "--video-to", "inf"], "finite"),
+    ]
+    os.symlink(home, os.path.join(work, "link-to-home"))
+    refusals.append(("--out a symlink", ["--out", os.path.join(work, "link-to-home")], "symlink"))
+    before = snapshot(work)
+    for label, options, needle in refusals:
+        result = package(*options, cwd=home)
+        lines = result.stderr.strip().splitlines()
+        print("%-32s exit %d: %s" % (label, result.returncode, result.stderr.strip()[:150]))
+        check(result.returncode == 2, "%s: exit %d, want 2" % (label, result.returncode))
+        check(len(lines) == 1 and lines[0].startswith("package: ") and needle in lines[0],
+              "%s: want one line 'package: ...%s...', got %r" % (label, needle, result.stderr[:300]))
+        check(snapshot(work) == before, "%s changed files under %s" % (label, work))
+
+    # A good run, then runs whose steps fail: each leaves the first package exactly as it was.
+    out = os.path.join(work, "pkg", "compo")
+    os.makedirs(os.path.dirname(out))
+    first = package("--out", out, "--name", "demo", tag="first")
+    check(first.returncode == 0, "fake good run: exit %d: %s" % (first.returncode, first.stderr))
+    good = snapshot(os.path.dirname(out))
+    check(sorted(good) == ["compo", "compo/.tools-package", "compo/demo-unpacked.exe", "compo/demo.exe",
+                           "compo/demo.nfo", "compo/demo.png", "demo.zip"], "first package: %s" % sorted(good))
+    for mode, needle in (("fail-render", "exit status 1"), ("crash-render", "SIGSEGV"),
+                         ("silent-render", "did not name"), ("silent-info", "no JSON"),
+                         ("garbage-info", "no JSON"), ("no-duration", "no JSON")):
+        result = package("--out", out, "--name", "demo", mode=mode, tag="second")
+        last = result.stderr.strip().splitlines()[-1:] or [""]
+        print("runner %-13s exit %d: %s" % (mode, result.returncode, last[0][:150]))
+        check(result.returncode == 1, "%s: exit %d, want 1" % (mode, result.returncode))
+        check(needle in last[0] and last[0].startswith("package: "), "%s: last line %r" % (mode, last[0]))
+        check("Traceback" not in result.stderr, "%s: a traceback" % mode)
+        check(snapshot(os.path.dirname(out)) == good, "%s: the old package changed" % mode)
+
+    # A second good run replaces the package whole (the marker says the files are ours).
+    second = package("--out", out, "--name", "demo", tag="second")
+    with open(os.path.join(out, "demo.png"), "rb") as f:
+        check(second.returncode == 0 and f.read().endswith(b"second"), "second run did not replace the package")
+    check(sorted(os.listdir(os.path.dirname(out))) == ["compo", "demo.zip"], "leftovers: %s"
+          % os.listdir(os.path.dirname(out)))
+    # ... but not a package folder someone added a file to.
+    with open(os.path.join(out, "notes.txt"), "w") as f:
+        f.write("mine")
+    mixed = snapshot(os.path.dirname(out))
+    result = package("--out", out, "--name", "demo")
+    check(result.returncode == 2 and "notes.txt" in result.stderr and snapshot(os.path.dirname(out)) == mixed,
+          "a package folder holding a foreign file: exit %d: %s" % (result.returncode, result.stderr.strip()))
+    os.unlink(os.path.join(out, "notes.txt"))
+    # ... nor a zip it did not write.
+    other = os.path.join(work, "other")
+    os.makedirs(other)
+    with open(os.path.join(other, "demo.zip"), "w") as f:
+        f.write("not ours")
+    result = package("--out", os.path.join(other, "compo"), "--name", "demo")
+    check(result.returncode == 2 and "demo.zip" in result.stderr and sorted(os.listdir(other)) == ["demo.zip"],
+          "a foreign zip: exit %d: %s" % (result.returncode, result.stderr.strip()))
+
+    # Interrupted while the runner works (Ctrl-C to the group, SIGTERM to the tool alone):
+    # 128 + N, one message, the old package as it was, no hidden folder, no runner left.
+    good = snapshot(os.path.dirname(out))
+    for sig, group in ((signal.SIGINT, True), (signal.SIGTERM, False)):
+        process = subprocess.Popen([tool, "--build", build, "--out", out, "--name", "demo"],
+                                   env=dict(env, FAKE_MODE="slow-render"), stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, text=True, start_new_session=True)
+        deadline = time.time() + 30
+        started = []
+        while time.time() < deadline and not started:
+            started = glob.glob(os.path.join(os.path.dirname(out), ".compo.new-*", ".shot", "started"))
+            time.sleep(0.05)
+        check(bool(started), "the slow render did not start")
+        (os.killpg if group else os.kill)(process.pid, sig)
+        _, err = process.communicate(timeout=30)
+        label = signal.Signals(sig).name
+        print("%s: exit %d: %s" % (label, process.returncode, err.strip().splitlines()[-1:]))
+        check(process.returncode == 128 + sig, "%s: exit %d, want %d" % (label, process.returncode, 128 + sig))
+        check("Traceback" not in err and "interrupted" in err, "%s: stderr %r" % (label, err[-300:]))
+        check(snapshot(os.path.dirname(out)) == good, "%s: the package folder changed" % label)
+        time.sleep(0.2)
+        check(not running(os.path.join(build, "intro-headless")), "%s: the runner is still running" % label)
+
+
+def running(program):
+    """Pids of processes whose command line contains `program`."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/cmdline" % entry, "rb") as f:
+                argv = f.read().split(b"\0")
+        except OSError:
+            continue
+        if program.encode() in argv:
+            pids.append(int(entry))
+    return pids
+
+
+CASES = {"safety": case_safety, "capture": case_capture, "bad_args": case_bad_args, "no_ffmpeg": case_no_ffmpeg,
          "interrupt": case_interrupt, "package": case_package, "package_video": case_package_video}
 
 
