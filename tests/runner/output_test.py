@@ -108,10 +108,15 @@ check(r.returncode == 0 and stat.S_ISFIFO(os.lstat(fifo).st_mode) and received
       and len(received[0]) == LUT_BYTES, f"a FIFO is written through and stays a FIFO (exit {r.returncode}, "
       f"{len(received[0]) if received else 0} bytes read)")
 
-# A device: /dev/full says why in one line and is still a device afterwards.
-r = run(["dump", "brdf-lut", "--out", "/dev/full"])
-check(r.returncode == 1 and one_line(r) and "/dev/full" in r.stderr and "No space" in r.stderr
-      and stat.S_ISCHR(os.stat("/dev/full").st_mode), f"/dev/full: exit {r.returncode}: {r.stderr.strip()}")
+# A device: /dev/full says why in one line and is still a device afterwards. As root, a runner
+# that renames over its output could replace the machine's /dev/full: use a private node.
+full = "/dev/full"
+if os.geteuid() == 0:
+    full = os.path.join(work, "full")
+    os.mknod(full, stat.S_IFCHR | 0o666, os.stat("/dev/full").st_rdev)
+r = run(["dump", "brdf-lut", "--out", full])
+check(r.returncode == 1 and one_line(r) and full in r.stderr and "No space" in r.stderr
+      and stat.S_ISCHR(os.lstat(full).st_mode), f"{full} (like /dev/full): exit {r.returncode}: {r.stderr.strip()}")
 
 # render: a PNG name that is a symlink stays one.
 shots = os.path.join(work, "shots")
