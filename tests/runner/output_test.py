@@ -157,6 +157,18 @@ if shutil.which("ffmpeg"):
 else:
     check(False, "ffmpeg is missing (tools/lib/deps.sh installs it)")
 
+# SIGINT during render's precalc: the run dies by the signal, and the folder it made is gone.
+made = os.path.join(work, "made-then-interrupted")
+p = subprocess.Popen([runner, "render", "--size", "64x36", "--time", "1", "--out", made],
+                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+deadline = time.time() + 10
+while not os.path.isdir(made) and time.time() < deadline:
+    time.sleep(0.01)
+p.send_signal(signal.SIGINT)
+p.communicate(timeout=60)
+check(p.returncode == -signal.SIGINT and not os.path.exists(made),
+      f"SIGINT during render's precalc: exit {p.returncode}, folder {'left' if os.path.exists(made) else 'gone'}")
+
 # Out of memory: a message and exit 1 (was an abort, 134), and the folder the run made is gone.
 # 1.2 GB of address space: enough for the context and the precalc, not for an 8192x8192 frame.
 oom = os.path.join(work, "oom")

@@ -14,10 +14,12 @@ namespace {
 // The temporary file being written, for the signal handler (which may only call async-signal-
 // safe functions: it cannot touch a std::string).
 char pending_temp[PATH_MAX + 1];
+char created_folder[PATH_MAX + 1]; // removed too, if still empty
 
 void remove_pending_and_die(int signal_number)
 {
     if (pending_temp[0]) unlink(pending_temp);
+    if (created_folder[0]) rmdir(created_folder);
     signal(signal_number, SIG_DFL);
     raise(signal_number); // the exit status says which signal, as if there were no handler
 }
@@ -179,4 +181,11 @@ void output_abandon(OutputFile& out)
     if (!out.temp.empty()) unlink(out.temp.c_str());
     out.temp.clear();
     pending_temp[0] = 0;
+}
+
+void output_created_folder(const std::string& dir)
+{
+    if (dir.size() > PATH_MAX) return;
+    memcpy(created_folder, dir.c_str(), dir.size() + 1);
+    install_cleanup_handlers();
 }

@@ -8,7 +8,8 @@
 //   - a FIFO or a character device (a pipe, /dev/stdout, /dev/null): written through, as a
 //     shell's `>` would; there is nothing to replace and nothing to make atomic;
 //   - anything else (a folder, a socket, a block device): refused with a message.
-// An interruption (SIGINT, SIGTERM, SIGHUP) while a temporary file is open removes it.
+// An interruption (SIGINT, SIGTERM, SIGHUP) while a temporary file is open removes it (unless
+// the command handles those signals itself, as video does).
 #pragma once
 #include <stdio.h>
 #include <string>
@@ -30,6 +31,9 @@ bool output_begin(const std::string& path, OutputFile& out, std::string& error);
 bool output_commit(OutputFile& out, std::string& error);
 // Drops a file that will not be finished (removes the temporary file).
 void output_abandon(OutputFile& out);
+
+// A folder the run made for its outputs: an interruption removes it too, if it is still empty.
+void output_created_folder(const std::string& dir);
 
 // The permissions a new file gets under the process's umask (0666 & ~umask).
 unsigned output_mode();

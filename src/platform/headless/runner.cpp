@@ -2,6 +2,7 @@
 #include "core/log.h"
 #include "gl/gl_util.h"
 #include "platform/headless/gl_debug.h"
+#include "platform/headless/output_file.h"
 #include "render/viewport.h"
 #include <errno.h>
 #include <math.h>
@@ -189,6 +190,7 @@ bool ensure_output_dir(const std::string& dir, std::string& error)
             return false;
         }
         created_output_dir = dir;
+        output_created_folder(dir);
     }
     if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
         error = dir + " is not a folder";
