@@ -49,6 +49,7 @@ CASES = [
     (["render", "--size", "1x1", "--time", "1", "--out", out], 2, "16:9"),
     (["render", "--size", "1x360", "--time", "1", "--out", out], 2, "16:9"),
     (["render", "--size", "64x36", "--time", "1.0001", "--time", "1.0002", "--out", out], 2, "same file name"),
+    (["render", "--size", "64x36", "--time", "1\n2\x01", "--out", out], 2, "'1\\x0A2\\x01'"),
     (["video", "--size", "64x36", "--fps", "nan", "--out", os.path.join(out, "v.mp4")], 2, "bad fps"),
     (["video", "--size", "64x36", "--fps", "30", "--from", "nan", "--out", os.path.join(out, "v.mp4")], 2, "bad --from"),
     (["video", "--size", "64x36", "--fps", "30", "--to", "nan", "--out", os.path.join(out, "v.mp4")], 2, "bad --to"),

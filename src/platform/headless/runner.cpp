@@ -80,7 +80,15 @@ void log_to_stderr(const char* text) { fputs(text, stderr); }
 
 int usage_error(const std::string& message)
 {
-    fprintf(stderr, "intro-headless: %s\n", message.c_str());
+    // One line, whatever the user typed: control characters (a newline in an argument, an
+    // escape sequence) are shown as \xNN.
+    std::string line;
+    for (unsigned char c : message) {
+        char escaped[8];
+        snprintf(escaped, sizeof escaped, "\\x%02X", c);
+        line += c < 0x20 || c == 0x7f ? std::string(escaped) : std::string(1, char(c));
+    }
+    fprintf(stderr, "intro-headless: %s\n", line.c_str());
     return EXIT_USAGE;
 }
 
