@@ -350,7 +350,8 @@ def case_package_video(args, work):
 
 FAKE_RUNNER = r"""#!/usr/bin/python3
 # A stand-in for intro-headless: FAKE_MODE picks how it behaves (see test_package.py).
-import os, sys, time
+import os, signal, sys, time
+signal.signal(signal.SIGINT, signal.SIG_DFL)  # Ctrl-C ends it quietly, as it ends the real runner
 mode = os.environ.get("FAKE_MODE", "good")
 command = sys.argv[1]
 if command == "info":
@@ -444,6 +445,18 @@ def case_safety(args, work):
         check(len(lines) == 1 and lines[0].startswith("package: ") and needle in lines[0],
               "%s: want one line 'package: ...%s...', got %r" % (label, needle, result.stderr[:300]))
         check(snapshot(work) == before, "%s changed files under %s" % (label, work))
+
+    # A build folder the user cannot write to (the default --out is inside it): root writes
+    # anywhere, so as root this runs as nobody.
+    locked_build = os.path.join(work, "locked-build")
+    shutil.copytree(build, locked_build)
+    os.chmod(locked_build, 0o555)
+    as_user = (lambda: (os.setgid(65534), os.setuid(65534))) if os.geteuid() == 0 else None
+    result = run([tool, "--build", locked_build], env=env, preexec_fn=as_user, cwd="/")
+    print("read-only build folder: exit %d: %s" % (result.returncode, result.stderr.strip()[:150]))
+    check(result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1 and "not writable" in result.stderr,
+          "a read-only build folder: want exit 2 and one line saying it is not writable")
+    os.chmod(locked_build, 0o755)
 
     # A good run, then runs whose steps fail: each leaves the first package exactly as it was.
     out = os.path.join(work, "pkg", "compo")
