@@ -6,8 +6,10 @@ set_tests_properties(wine_setup PROPERTIES FIXTURES_SETUP wine)
 set_tests_properties(wine_cleanup PROPERTIES FIXTURES_CLEANUP wine)
 add_test(NAME wine_end_to_end COMMAND ${HOST_PYTHON} ${T}/wine/wine_e2e.py ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/intro.exe ${CMAKE_BINARY_DIR}/intro-test.exe ${CMAKE_BINARY_DIR}/intro-fallback.exe)
+# Every beat `intro-headless info` lists at 640x360, and two 1080p instants (t=10 differed by
+# max 101 at 1080p; the legs orbit, from 50 s, is where the survey's worst frames are).
 add_test(NAME wine_pixels COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py ${CMAKE_BINARY_DIR}
-    ${CMAKE_BINARY_DIR}/intro-test.exe 14.000 640x360 76.000 640x360)
+    ${CMAKE_BINARY_DIR}/intro-test.exe --size 640x360 --extra 10@1920x1080 --extra 57.5@1920x1080)
 add_test(NAME wine_packed_captures_identical COMMAND ${HOST_PYTHON} ${T}/wine/wine_pixels.py --identical
     ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/intro-test.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe
     14.000 640x360 76.000 640x360)
