@@ -5,6 +5,6 @@
 set(RUNNER ${CMAKE_BINARY_DIR}/intro-headless)
 set(T ${CMAKE_SOURCE_DIR}/tests)
 
-foreach(area unit shaders exe runner golden wine glslmin pack package pbr direction audio)
+foreach(area unit shaders exe runner golden wine glslmin pack package pbr direction audio fuzz)
     include(${T}/${area}/${area}.cmake)
 endforeach()
