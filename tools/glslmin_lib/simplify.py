@@ -478,6 +478,24 @@ def inline_constants(tu, keep=()):
     return n
 
 
+def _per_node(fn):
+    """fn(node), computed once per node for one SingleUse pass. What it caches (an expression's
+    type, whether it has effects) does not change when a local inside the expression is
+    replaced by its initializer, which has the local's type and no effect; without the cache a
+    chain of locals each read by the next (`float b=a+1.;float c=b+1.;...`) grows one
+    expression that every later candidate types again: quadratic time (issue 16.4)."""
+    seen = {}
+
+    def cached(node):
+        hit = seen.get(id(node))
+        if hit is not None and hit[0] is node:
+            return hit[1]
+        value = fn(node)
+        seen[id(node)] = (node, value)   # the node is held, so its id is never reused
+        return value
+    return cached
+
+
 class SingleUse:
     """Inlining of locals used once (see tools/glslmin.md for the conditions)."""
 
@@ -485,7 +503,14 @@ class SingleUse:
         self.tu = tu
         self.keep = set(keep)
         self.a = Analysis(tu, keep)
+        self.a.has_side_effects = _per_node(self.a.has_side_effects)
         self.types = Types(self.a)
+        self.types._type = _per_node(self.types._type)
+        # Per declarator, the identifier nodes its initializer holds, kept up to date as
+        # initializers move (so that a grown initializer is not walked again), and for each
+        # identifier node the declarator whose initializer holds it.
+        self.idents = {}
+        self.where_dc = {}
         self.sym_ids = {}
         for s in self.a.symbols:
             for r in s.refs:
@@ -524,6 +549,12 @@ class SingleUse:
             for n in walk(s):
                 if isinstance(n, Ident):
                     where[id(n)] = k
+            if isinstance(s, DeclStmt):
+                for dc in s.decl.decls:
+                    if dc.init is not None:
+                        for n in walk(dc.init):
+                            if isinstance(n, Ident):
+                                self.where_dc[id(n)] = dc
             if not isinstance(s, (DeclStmt, ExprStmt)):
                 barriers.append(k)
                 continue
@@ -560,7 +591,7 @@ class SingleUse:
         j = where.get(id(use))
         if j is None or j < i:
             return
-        idents = [n for n in walk(e) if isinstance(n, Ident)]
+        idents = self.init_idents(dc)
         reads = {n.name for n in idents}
         nonlocal_reads = any(self.sym_ids.get(id(n)) is None or
                              self.sym_ids[id(n)].func is None for n in idents)
@@ -574,7 +605,7 @@ class SingleUse:
         upto = len(same)
         if j == i:
             upto = next((k for k, x in enumerate(same) if k > pos and x.init is not None and
-                         any(n is use for n in walk(x.init))), None)
+                         self.where_dc.get(id(use)) is x), None)
             if upto is None:
                 return
         for x in same[pos + 1:upto]:
@@ -597,9 +628,23 @@ class SingleUse:
             # ...and in the statement of the use, nothing with an effect evaluated first
             if not self.use_statement_ok(lst[j], use, reads):
                 return
+        into = self.where_dc.get(id(use))
+        if into is not None:
+            held = self.init_idents(into)   # (before the move: the list as it was)
         self.parents.replace(use, e)
+        if into is not None:
+            held[:] = [n for n in held if n is not use] + idents
+        for n in idents:
+            self.where_dc[id(n)] = into
+            where[id(n)] = j
         self.removed.add(id(dc))
         self.n += 1
+
+    def init_idents(self, dc):
+        hit = self.idents.get(id(dc))
+        if hit is None or hit[0] is not dc:
+            hit = self.idents[id(dc)] = (dc, [n for n in walk(dc.init) if isinstance(n, Ident)])
+        return hit[1]
 
     def use_statement_ok(self, st, use, reads):
         fx = self.a.has_side_effects
@@ -618,7 +663,7 @@ class SingleUse:
             for x in st.decl.decls:
                 if x.init is not None and fx(x.init):
                     return False
-                if x.init is not None and _contains(x.init, use):
+                if x.init is not None and self.where_dc.get(id(use)) is x:
                     return True
                 if x.name in reads:
                     return False          # would capture a name the initializer reads
