@@ -49,7 +49,7 @@ SOURCE = os.path.dirname(os.path.dirname(HERE))
 DEFAULT_SEED = 16
 # Cases per target in tools/test: sized so that the four targets together take under two
 # minutes on the project's 2-core machine (measured: README, "Fuzz suite").
-DEFAULT_CASES = {"pack": 70, "glslmin": 70, "runner": 50, "package": 40}
+DEFAULT_CASES = {"pack": 70, "glslmin": 70, "runner": 58, "package": 40}
 DEFAULT_TIMEOUT = {"pack": 8, "glslmin": 6, "runner": 30, "package": 30}
 MEMORY_LIMIT = {"pack": 4 << 30, "glslmin": 2 << 30, "runner": None, "package": None}
 
@@ -264,9 +264,11 @@ def release_fifo(path):
 def device_node(path):
     """A character device like /dev/null, private to the case: a tool that renames over its
     output replaces this node, not the machine's /dev/null. Needs root; else a symlink to
-    /dev/null (the tool then has to follow it to the device)."""
+    /dev/null (the tool then has to follow it to the device). The node is Linux's null device
+    by number (1, 3), not /dev/null's: on the shared machine /dev/null itself has been found a
+    regular file, left by some tool that renamed over it."""
     if os.geteuid() == 0:
-        os.mknod(path, stat.S_IFCHR | 0o666, os.stat("/dev/null").st_rdev)
+        os.mknod(path, stat.S_IFCHR | 0o666, os.makedev(1, 3))
     else:
         os.symlink("/dev/null", path)
 
@@ -679,6 +681,48 @@ def runner_cases(build, seed, count):
                       refusal=(1,), message=r"intro-headless: out of .*memory.*$", expect=1,
                       memory=1200 << 20))
 
+    # audio (the soundtrack as a WAV): its command line, where it writes, and song streams
+    # (`--song`, what tools/songc --bin writes) that are cut or damaged. A good run prints one
+    # progress line ("audio: the song ... rendered") before the WAV, so only exit 0 with the
+    # WAV, or one refusal line after that progress line, passes.
+    wav_bytes = 44 + round(0.05 * 44100) * 4  # --to 0.05: 2205 stereo 16-bit frames
+    song = open(os.path.join(build, "gen-song", "song.bin"), "rb").read()
+
+    def audio(*extra):
+        return [runner, "audio", "--to", "0.05", "--out", "s.wav"] + list(extra)
+
+    def wav_written(name="s.wav"):
+        def check(folder, result):
+            path = os.path.join(folder, name)
+            if stat.S_ISFIFO(os.stat(path).st_mode) or stat.S_ISCHR(os.stat(path).st_mode):
+                return []
+            with open(path, "rb") as f:
+                data = f.read()
+            if data[:4] != b"RIFF" or data[8:12] != b"WAVE" or len(data) != wav_bytes:
+                return ["%s is %d bytes starting %r, want a %d-byte WAV" % (name, len(data), data[:12], wav_bytes)]
+            return []
+        return check
+    audio_rows = [
+        ([runner, "audio", "--to", "0.05"], "audio without --out"),
+        (audio("--from", "nan"), "audio --from nan"), (audio("--from", "0x10"), "audio --from 0x10"),
+        ([runner, "audio", "--from", "5", "--to", "4", "--out", "s.wav"], "audio --from after --to"),
+        ([runner, "audio", "--from", "80", "--out", "s.wav"], "audio of an empty span"),
+        ([runner, "audio", "--to", "inf", "--out", "s.wav"], "audio --to inf"),
+        ([runner, "audio", "--to", "0.05", "--out", "a-folder"], "audio into a folder"),
+        ([runner, "audio", "--to", "0.05", "--out", "no/such/s.wav"], "audio into a missing folder"),
+        ([runner, "audio", "--to", "0.05", "--out", "a-file/s.wav"], "audio under a file"),
+        (audio("--song"), "audio --song without a value"), (audio("--size", "64x36"), "audio --size"),
+    ]
+    table += [Case(label, argv, {"a-file": b"keep", "a-folder/keep": b"keep"}, refusal=(2,), message=usage, expect=2)
+              for argv, label in audio_rows]
+    table.append(Case("audio --song a missing file", audio("--song", "missing.bin"), refusal=(1,),
+                      message=r"intro-headless: .*missing\.bin.*$", expect=1))
+    table.append(Case("audio --song a file that is no song", audio("--song", "a-file"), {"a-file": b"keep"},
+                      refusal=(1,), message=r"intro-headless: .*a-file.*$", expect=1))
+    for label, setup in DESTINATIONS:
+        table.append(Case("audio --out %s" % label, audio(), outputs=["s.wav", "real-s.wav"], refusal=(1, 2),
+                          message=usage, validate=wav_written(), setup=lambda folder, s=setup: s(folder, "s.wav")))
+
     # Generated: a good render line with one value replaced by an odd one. The runner must
     # either render the documented files or refuse with exit 2 and one line.
     odd_numbers = ["nan", "-nan", "inf", "-inf", "1e-50", "-0", "+0", "0x10", "0X1p3", " 1", "1 ", "+1", "", "1e",
@@ -722,6 +766,21 @@ def runner_cases(build, seed, count):
             yield k, table[k]
             continue
         rng = random.Random("%d:runner:%d" % (seed, k))
+        if rng.random() < 0.25:
+            # The song stream cut or with bytes flipped (a good render takes a few seconds:
+            # a quarter of the generated cases).
+            data = bytearray(song)
+            if rng.random() < 0.4:
+                cut = rng.randrange(len(data))
+                data, label = data[:cut], "cut to %d of %d bytes" % (cut, len(song))
+            else:
+                where = sorted(rng.randrange(len(data)) for _ in range(rng.choice([1, 2, 4, 16])))
+                for w in where:
+                    data[w] ^= 1 << rng.randrange(8) if rng.random() < 0.7 else rng.randrange(1, 256)
+                label = "bytes flipped at %s" % ",".join(str(w) for w in where)
+            yield k, Case("audio --song: %s" % label, audio("--song", "m.bin"), {"m.bin": bytes(data)},
+                          ["s.wav"], refusal=(1,), message=r"intro-headless: .*m\.bin.*$", validate=wav_written())
+            continue
         if rng.random() < 0.5:
             t = rng.choice(odd_numbers)
             name = expect_time_name(t)

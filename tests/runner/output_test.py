@@ -157,6 +157,57 @@ if shutil.which("ffmpeg"):
 else:
     check(False, "ffmpeg is missing (tools/lib/deps.sh installs it)")
 
+# audio (the WAV of the soundtrack) goes through the same path: a symlink stays a link, a FIFO
+# gets the WAV, the umask gives the mode, a failed write keeps the old file, and a place that
+# cannot be written is refused (exit 2) before the song renders.
+WAV_BYTES = 44 + round(0.05 * 44100) * 4  # --from 0 --to 0.05: 2205 stereo 16-bit frames
+
+
+def audio(out, **kwargs):
+    return run(["audio", "--from", "0", "--to", "0.05", "--out", out], **kwargs)
+
+
+def is_wav(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    return data[:4] == b"RIFF" and data[8:12] == b"WAVE" and len(data) == WAV_BYTES
+
+
+sound = os.path.join(work, "sound")
+os.makedirs(sound)
+wav_target = os.path.join(sound, "real.wav")
+open(wav_target, "w").close()
+os.symlink("real.wav", os.path.join(sound, "link.wav"))
+r = audio(os.path.join(sound, "link.wav"), preexec_fn=lambda: os.umask(0o027))
+check(r.returncode == 0 and os.path.islink(os.path.join(sound, "link.wav")) and is_wav(wav_target)
+      and stat.S_IMODE(os.stat(wav_target).st_mode) == 0o640 and not leftovers(sound),
+      f"audio writes through a symlink, with the umask's mode (exit {r.returncode}: {r.stderr.strip()[-100:]})")
+wav_fifo = os.path.join(sound, "fifo.wav")
+os.mkfifo(wav_fifo)
+received = []
+reader = threading.Thread(target=lambda: received.append(open(wav_fifo, "rb").read()), daemon=True)
+reader.start()
+r = audio(wav_fifo)
+reader.join(30)
+check(r.returncode == 0 and stat.S_ISFIFO(os.lstat(wav_fifo).st_mode) and received
+      and len(received[0]) == WAV_BYTES and not leftovers(sound),
+      f"audio writes through a FIFO and it stays a FIFO (exit {r.returncode}, "
+      f"{len(received[0]) if received else 0} bytes read)")
+old_wav = os.path.join(sound, "old.wav")
+with open(old_wav, "w") as f:
+    f.write("old")
+r = audio(old_wav, preexec_fn=small_file_limit)
+errors = [l for l in r.stderr.splitlines() if l.strip() and not l.startswith("audio: the song")]
+check(r.returncode == 1 and len(errors) == 1 and "File too large" in r.stderr and open(old_wav).read() == "old" and not leftovers(sound),
+      f"audio: a failed write keeps the old file, no temporary file: exit {r.returncode}: {r.stderr.strip()[-100:]}")
+for label, out in (("a missing folder", os.path.join(sound, "no", "such.wav")),
+                   ("a dangling symlink", os.path.join(sound, "dangling.wav"))):
+    if label == "a dangling symlink":
+        os.symlink("nowhere/missing.wav", out)
+    r = audio(out)
+    check(r.returncode == 2 and one_line(r) and "audio:" not in r.stderr,
+          f"audio into {label}: refused before the song renders: exit {r.returncode}: {r.stderr.strip()}")
+
 # SIGINT during render's precalc: the run dies by the signal, and the folder it made is gone.
 made = os.path.join(work, "made-then-interrupted")
 p = subprocess.Popen([runner, "render", "--size", "64x36", "--time", "1", "--out", made],

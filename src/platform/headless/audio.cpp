@@ -1,5 +1,6 @@
 // audio: the soundtrack as a WAV file, rendered by the same synth the exe runs (no GL needed).
 #include "platform/headless/runner.h"
+#include "platform/headless/output_file.h"
 #include "audio/render.h"
 #include "audio/soundtrack.h"
 #include "audio/workers.h"
@@ -8,8 +9,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace {
 
@@ -18,7 +17,10 @@ void put32(unsigned char* p, unsigned v) { put16(p, v & 0xffff), put16(p + 2, v 
 
 } // namespace
 
-bool write_wav(const std::string& path, const short* pcm, int frames, std::string& error)
+namespace {
+
+// The 44-byte RIFF header and the samples (little-endian 16-bit already: x86) into `f`.
+bool put_wav(FILE* f, const short* pcm, int frames)
 {
     unsigned bytes = unsigned(frames) * 4;
     unsigned char head[44] = {'R', 'I', 'F', 'F', 0,  0, 0, 0, 'W', 'A', 'V', 'E',
@@ -30,13 +32,20 @@ bool write_wav(const std::string& path, const short* pcm, int frames, std::strin
     put16(head + 34, 16);
     memcpy(head + 36, "data", 4);
     put32(head + 40, bytes);
+    return fwrite(head, 1, 44, f) == 44 && fwrite(pcm, 4, size_t(frames), f) == size_t(frames);
+}
+
+} // namespace
+
+// For a file the caller made and will remove (video's temporary WAV for ffmpeg).
+bool write_wav(const std::string& path, const short* pcm, int frames, std::string& error)
+{
     FILE* f = fopen(path.c_str(), "wb");
     if (!f) {
         error = "cannot write " + path + ": " + strerror(errno);
         return false;
     }
-    // The samples are little-endian 16-bit already (x86).
-    bool ok = fwrite(head, 1, 44, f) == 44 && fwrite(pcm, 4, size_t(frames), f) == size_t(frames);
+    bool ok = put_wav(f, pcm, frames);
     ok = fclose(f) == 0 && ok;
     if (!ok) error = "cannot write " + path + ": " + strerror(errno);
     return ok;
@@ -106,9 +115,10 @@ int command_audio(int argc, char** argv)
         snprintf(text, sizeof text, "--from %.3f is not before --to %.3f", from, to);
         return usage_error(text);
     }
-    struct stat st;
-    if (stat(options.out.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-        return usage_error(options.out + " is a folder; --out wants a file name");
+    // Where the WAV goes is checked before the song renders (as the other commands do): a
+    // folder, a missing folder or a dangling symlink is a bad command line.
+    std::string problem = output_problem(options.out, false, nullptr);
+    if (!problem.empty()) return usage_error(problem);
 
     auto start = std::chrono::steady_clock::now();
     std::vector<short> other;
@@ -135,13 +145,18 @@ int command_audio(int argc, char** argv)
             "audio: the song (%.3f s) rendered in %.3f s on %d threads; writing %.3f..%.3f s\n",
             double(frames) / SAMPLE_RATE, took, worker_cpu_count(), from, to);
 
-    // Written beside the final name and renamed: a half-written WAV never has the name.
-    std::string temp = options.out + ".part";
+    // Through output_file.h: a half-written WAV never has the name, a symlink stays a link, a
+    // FIFO or a device is written through, the umask gives the permissions.
+    OutputFile out;
     std::string error;
-    if (!write_wav(temp, pcm + 2 * first, last - first, error) ||
-        rename(temp.c_str(), options.out.c_str()) != 0) {
-        if (error.empty()) error = "cannot rename " + temp + ": " + strerror(errno);
-        unlink(temp.c_str());
+    bool ok = output_begin(options.out, out, error);
+    if (ok && !put_wav(out.file, pcm + 2 * first, last - first)) {
+        error = "cannot write " + options.out + ": " + strerror(errno);
+        output_abandon(out);
+        ok = false;
+    }
+    if (ok && !output_commit(out, error)) error = "cannot write " + error, ok = false;
+    if (!ok) {
         fprintf(stderr, "intro-headless: %s\n", error.c_str());
         return EXIT_FAILED;
     }
