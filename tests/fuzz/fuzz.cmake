@@ -12,3 +12,7 @@ endforeach()
 # replace a symlink or change their input must each be caught (and well-behaved ones pass).
 add_test(NAME fuzz_harness_goes_red COMMAND ${HOST_PYTHON} ${T}/fuzz/fuzz.py selftest
     --build ${CMAKE_BINARY_DIR})
+# Issue 16: tools/storyc and tools/songc write their outputs whole and in place (symlink, FIFO,
+# device, a full disk, a folder).
+add_test(NAME fuzz_build_tool_outputs COMMAND ${HOST_PYTHON} ${T}/fuzz/build_tools_outputs.py
+    ${CMAKE_SOURCE_DIR})
