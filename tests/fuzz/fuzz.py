@@ -312,7 +312,21 @@ def pe_problems(path):
         pe = pefile.PE(path)
     except Exception as error:  # pefile raises PEFormatError and others on a broken file
         return ["output is not a PE: %s" % error]
-    problems = ["pefile: %s" % w for w in pe.get_warnings()[:3]]
+    # The packer compresses resources into its stream (tools/pack/pe.cpp: "work once the exe
+    # runs"): the resource directory's RVA lies in memory stage 2 fills, not in the file, so
+    # pefile cannot read it there. Whether the packed resources work is pack_wine's question.
+    resource_rva = pe.OPTIONAL_HEADER.DATA_DIRECTORY[2].VirtualAddress if len(
+        pe.OPTIONAL_HEADER.DATA_DIRECTORY) > 2 else 0
+    in_file = False
+    if resource_rva:
+        try:
+            offset = pe.get_offset_from_rva(resource_rva)
+            in_file = offset is not None and offset + 16 <= os.path.getsize(path)
+        except Exception:  # pefile raises on an RVA outside every section
+            in_file = False
+    warnings = [w for w in pe.get_warnings() if in_file or not (
+        "IMAGE_RESOURCE_DIRECTORY" in w or "resources directory" in w)]
+    problems = ["pefile: %s" % w for w in warnings[:3]]
     if pe.FILE_HEADER.Machine != 0x14C or pe.OPTIONAL_HEADER.Magic != 0x10B:
         problems.append("output is not PE32 i386")
     return problems
@@ -348,7 +362,8 @@ def pack_cases(build, seed, count):
     pack = os.path.join(build, "pack")
     inputs = {name: open(os.path.join(build, path), "rb").read() for name, path in (
         ("intro-unpacked.exe", "intro-unpacked.exe"), ("intro-test-unpacked.exe", "intro-test-unpacked.exe"),
-        ("fixture.exe", "pack_fixtures/fixture.exe"), ("fixture_big.exe", "pack_fixtures/fixture_big.exe"))}
+        ("fixture.exe", "pack_fixtures/fixture.exe"), ("fixture_big.exe", "pack_fixtures/fixture_big.exe"),
+        ("fixture_res.exe", "pack_fixtures/fixture_res.exe"))}
     fixture = inputs["fixture.exe"]
     refused = r"pack: %s: \S.*$"
 
@@ -461,7 +476,9 @@ def pack_cases(build, seed, count):
             continue
         rng = random.Random("%d:pack:%d" % (seed, k))
         # Byte flips on the small fixtures (a full pack is fast); structure on every input.
-        name = rng.choices(list(inputs), weights=[1, 1, 3, 2])[0]  # the fixtures pack fastest
+        # (the fixtures pack fastest; fixture_res.exe has a resource tree, which the packer
+        # walks to move its data entries)
+        name = rng.choices(list(inputs), weights=[1, 1, 3, 2, 2])[0]
         label, data = fuzz_pe.mutate(inputs[name], rng)
         argv = [pack, "in.exe", "-o", "out.exe", "--fast"]
         outputs = ["out.exe"]

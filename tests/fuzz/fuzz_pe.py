@@ -98,8 +98,23 @@ def put(data, offset, size, value):
 def mutate(data, rng):
     """(label, mutant bytes) of `data`, chosen by `rng`."""
     pe = Pe(data)
-    kind = rng.choices(["truncate", "field", "field2", "layout", "section name", "flip", "flip headers"],
-                       weights=[3, 6, 2, 2, 1, 3, 2])[0]
+    resources = pe.rva_to_offset(pe.u32(pe.dirs + 16)) if pe.u32(pe.dirs + 16) else None
+    kind = rng.choices(["truncate", "field", "field2", "layout", "section name", "flip", "flip headers",
+                        "resource"], weights=[3, 6, 2, 2, 1, 3, 2, 4 if resources is not None else 0])[0]
+    if kind == "resource":
+        # The resource tree (directories, entries, data entries holding RVAs, which the packer
+        # moves by its stub area): a dword of it set to an edge value or bytes flipped.
+        size = max(4, min(pe.u32(pe.dirs + 20), len(data) - resources))
+        out = bytearray(data)
+        if rng.random() < 0.5:
+            at = resources + 4 * rng.randrange(size // 4)
+            value = rng.choice(EDGES32 + [pe.u32(at) + 1, pe.u32(at) ^ 0x80000000, rng.getrandbits(32)])
+            struct.pack_into("<I", out, at, value & 0xFFFFFFFF)
+            return "resource tree dword at 0x%X -> 0x%X" % (at, value & 0xFFFFFFFF), bytes(out)
+        where = sorted(resources + rng.randrange(size) for _ in range(rng.choice([1, 2, 8])))
+        for w in where:
+            out[w] ^= 1 << rng.randrange(8)
+        return "resource tree byte(s) flipped at %s" % ",".join("0x%X" % w for w in where), bytes(out)
     if kind == "layout":
         # A section whose raw data runs past the end of the file, with a FileAlignment that
         # makes the rounding arithmetic wrap (align(x, 0xFFFFF000) overflows 32 bits).
