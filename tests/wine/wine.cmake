@@ -15,3 +15,6 @@ add_test(NAME wine_packed_captures_identical COMMAND ${HOST_PYTHON} ${T}/wine/wi
     14.000 640x360 76.000 640x360)
 set(WINE_TESTS wine_end_to_end wine_pixels wine_packed_captures_identical)
 set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 600)
+# wine_pixels runs one exe per instant (18 beats and two 1080p instants, each a full precalc
+# with the song): 19 of them took 600 s with the machine shared at load 15, so it gets longer.
+set_tests_properties(wine_pixels PROPERTIES TIMEOUT 1500)
