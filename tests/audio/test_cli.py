@@ -79,7 +79,9 @@ CASES = [
     (["--song", os.path.join(out, "missing.bin"), "--out", span_path], 1, "cannot read"),
     (["--song", song, "--out", span_path], 1, "not a song stream"),
     (["--out", a_dir], 2, "is a folder"),
-    (["--out", os.path.join(out, "no", "such", "dir.wav")], 1, "cannot write"),
+    # A place that cannot be written is a bad command line, found before the song renders
+    # (issue 16: as the other commands; README's exit codes).
+    (["--out", os.path.join(out, "no", "such", "dir.wav")], 2, "cannot write"),
 ]
 for args, code, text in CASES:
     r = run(*args)
