@@ -248,7 +248,8 @@ foreach(file ${SHADER_FILES})
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/gen-intro_core_edit/shader_table.h CONTENT "${EDIT_TABLE}")
 file(GLOB EDIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/platform/edit/*.cpp)
-add_executable(intro-edit ${EDIT_SOURCES} ${CMAKE_SOURCE_DIR}/src/platform/headless/image.cpp)
+add_executable(intro-edit ${EDIT_SOURCES} ${CMAKE_SOURCE_DIR}/src/platform/headless/image.cpp
+    ${CMAKE_SOURCE_DIR}/src/platform/headless/output_file.cpp)
 target_link_libraries(intro-edit PRIVATE intro_core_edit PkgConfig::SDL2 PNG::PNG)
 # The story reloads through storyc and this C++ compiler (src/platform/edit/story_file.cpp),
 # with the core's switches.
