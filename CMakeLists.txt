@@ -73,7 +73,8 @@ function(intro_shader_header dir minified)
         COMMAND ${PYTHON3} ${tool} --format header ${mode} -o ${header} --sizes ${sizes}
                 ${SHADER_FILES}
         ${copy_command}
-        DEPENDS ${SHADER_FILES} ${tool} ${GLSLMIN_SOURCES}
+        # (the shaders include src/config.h for the look's switches: a change there regenerates them)
+        DEPENDS ${SHADER_FILES} ${CMAKE_SOURCE_DIR}/src/config.h ${tool} ${GLSLMIN_SOURCES}
         COMMENT "Embedding shaders (${dir})")
 endfunction()
 

@@ -43,7 +43,8 @@ vec3 sample_ggx(vec2 xi, mat3 frame, float alpha)
 {
     float phi = 2.0 * PI * xi.x;
     float c = sqrt((1.0 - xi.y) / (1.0 + (alpha * alpha - 1.0) * xi.y));
-    float s = sqrt(1.0 - c * c);
+    // (rounding may take c a hair above 1: sqrt of a negative number is NaN on NVIDIA and AMD)
+    float s = sqrt(max(1.0 - c * c, 0.0));
     return frame * vec3(s * cos(phi), s * sin(phi), c);
 }
 

@@ -28,6 +28,21 @@
 #define U_SCENE_PROBE_SPLIT 6    // float
 #define U_SCENE_JOINTS 8         // mat4[LAYOUT_JOINT_COUNT]: 8 .. 30
 #define U_SCENE_LIGHTS 40        // vec4[LIGHT_MAX]: 40 .. 55
+// the look (issue 13)
+#define U_SCENE_LIGHT_SHADOW 56  // float[LIGHT_MAX]: 56 .. 71, each light's shadow cube (< 0: none)
+#define U_SCENE_EMISSION 72      // float[LIGHT_MAX]: 72 .. 87, each lamp's radiance per albedo
+#define U_SCENE_VISOR 88         // float: the visor's radiance per albedo
+#define U_SCENE_OCCLUSION_MIN 89 // vec3: the occlusion volume's low corner (metres)
+#define U_SCENE_OCCLUSION_SCALE 90 // vec3: 1 / the volume's size (metres)
+#define U_SCENE_SPHERE_COUNT 91  // int
+#define U_SCENE_SPHERES 92       // vec4[AO_SPHERES_MAX]: 92 .. 107, the robot's occluders
+#define U_SCENE_PROBES 108       // vec2: the probes the draw blends, [x, y)
+#define U_SCENE_LIGHT_RANGE 109  // float: how far the lights reach (metres)
+#define AO_SPHERES_MAX 16
+#define U_SCENE_LAMP_LAYER 110   // float: Materials::lamp_layer (a huge number where none)
+// The material the scene program lets glow with the visor (src/content/content.h's MaterialId,
+// checked there; only the content's materials have a visor that glows).
+#define LAYOUT_MAT_ROBOT_EYE 5
 // scene.vert -> scene.frag
 #define VARY_POSITION 0
 #define VARY_NORMAL 1
@@ -36,15 +51,22 @@
 #define VARY_MATERIAL 4
 #define FRAG_COLOR 0 // every fragment program's one output
 // texture units
-#define TEX_ALBEDO 0
-#define TEX_SURFACE 1
-#define TEX_NORMAL 2
-#define TEX_IRRADIANCE 3
-#define TEX_PREFILTERED 4
-#define TEX_BRDF_LUT 5
-#define TEX_CORRIDOR_IRRADIANCE 6
-#define TEX_CORRIDOR_PREFILTERED 7
-#define TEX_SCENE_COUNT 8
+#define TEX_ALBEDO 0 // and the metalness
+#define TEX_NORMAL 1 // and the roughness
+#define TEX_IRRADIANCE 2
+#define TEX_PREFILTERED 3
+#define TEX_BRDF_LUT 4
+#define TEX_CORRIDOR_IRRADIANCE 5
+#define TEX_CORRIDOR_PREFILTERED 6
+#define TEX_SHADOW 7    // samplerCubeArrayShadow: the shadow cubes (src/render/shadow_pass.cpp)
+#define TEX_OCCLUSION 8 // sampler3D: the static geometry's occupancy (src/precompute/occlusion.cpp)
+#define TEX_SCENE_COUNT 9
+
+// ---- depth-only and voxel programs: scene.vert + shadow.frag / voxel.frag --------------------
+#define U_SHADOW_LIGHT 2     // vec3: the light the cube is seen from
+#define U_VOXEL_MIN 2        // vec3: the volume's low corner (metres)
+#define U_VOXEL_SCALE 3      // float: voxels per metre
+#define IMG_VOXEL 0
 
 // ---- full-screen passes: post.vert + post.frag / sky.frag (src/render/post_pass.cpp, sky) ----
 #define VARY_SCREEN_UV 0
@@ -52,6 +74,17 @@
 #define TEX_POST_HDR 0
 #define U_SKY_INVERSE_VIEW_PROJECTION 1 // mat4
 #define TEX_SKY_ENVIRONMENT 0
+#define TEX_POST_BLOOM 1
+#define U_POST_TIME 1          // float: the frame's time (the grain's seed)
+// bloom.frag (src/render/bloom_pass.cpp)
+#define TEX_BLOOM_SOURCE 0     // the level filtered
+#define TEX_BLOOM_DETAIL 1     // going up: the down chain's level mixed in
+#define U_BLOOM_UP 0           // float: 0 down (-1 the first, 4x step), else going up the weight of the coarser level
+// fxaa.frag (src/render/aa_pass.cpp)
+#define TEX_AA_SOURCE 0        // display-encoded colour, luma in alpha
+// value_check.comp (src/render/value_check_pass.cpp, builds with INTRO_DIAGNOSTICS)
+#define IMG_CHECK 0            // rgba16f image scanned and marked
+#define BUF_CHECK 0            // storage buffer: counts of NaN, Inf, negative, huge
 
 // ---- IBL compute programs (src/precompute/ibl.cpp) ---------------------------------------------
 #define IMG_IBL_OUT 0          // image unit every IBL program writes

@@ -88,3 +88,72 @@
 // World units (metres) per repeat of the tiling room materials.
 #define TREAD_UV_SCALE 0.5f
 #define BRICK_UV_SCALE 1.0f
+
+// ---- the look (issue 13: shadows, occlusion, lamps, bloom, exposure, anti-aliasing, grading) --
+// The shaders read this file too (scene.frag, post.frag and shadow.frag include it; glslmin
+// folds the defines), so it holds only #defines that are valid GLSL as well as C++. Each LOOK_
+// switch is 1 (on) or 0 (off); its cost: the packer's compressed code + data + import names of
+// the compo exe with the switch as here against flipped (measured 2026-12-15: 21,576 bytes as
+// here, 19,050 with all seven off; the look's part that no switch removes, emission, exposure,
+// the flicker, the slices lit by the lights in reach, specular AA, is the rest of its 4,711
+// bytes over main's 16,865).
+// Cube shadow maps for the point lights (src/render/shadow_pass.cpp): +894 bytes.
+#define LOOK_SHADOWS 1
+// Ambient occlusion, the baked volume and the robot's spheres (src/precompute/occlusion.cpp):
+// +857 bytes.
+#define LOOK_AO 1
+// The bloom mip chain (src/render/bloom_pass.cpp): +303 bytes.
+#define LOOK_BLOOM 1
+// Post anti-aliasing (src/render/aa_pass.cpp): +289 bytes.
+#define LOOK_FXAA 1
+// Vignette: +12 bytes.
+#define LOOK_VIGNETTE 1
+// Film grain that dithers the 8-bit output: +110 bytes.
+#define LOOK_GRAIN 1
+// Chromatic aberration: off, it reads the HDR target three times (the post pass +50 %, the
+// frame +3 % on llvmpipe); on: +14 bytes.
+#define LOOK_CHROMATIC_ABERRATION 0
+
+// How far the intro's point lights reach (metres, World::light_range): their falloff is windowed
+// to zero there (scene.frag). Meshes go up in slices at least MESH_SLICE metres long along z
+// (the room builds its corridor in such lengths), each drawn with the lights that reach it
+// (src/render/gpu_mesh.h).
+#define LIGHT_RANGE 7.f
+#define MESH_SLICE  2.5f
+
+// Shadows: one cube per light of the scene's static lights (static geometry, rendered once at
+// precalc) plus SHADOW_CASTERS cubes redrawn per frame with the robot for the lights that light
+// it most (intensity / distance^2 at its centre). PCF in the receiver's plane: the
+// SHADOW_SOFT_LIGHTS lights nearest a draw get four taps SHADOW_SOFTNESS texels out, the others
+// one; each tap is a bilinear 2x2 comparison.
+#define SHADOW_SIZE        256   // texels per cube face (DEPTH_COMPONENT32F: distance / SHADOW_FAR)
+#define SHADOW_NEAR        0.05f // metres
+#define SHADOW_FAR         16.f  // metres (the intro's lights reach LIGHT_RANGE)
+#define SHADOW_CASTERS     3     // lights per frame whose cubes carry the robot
+#define SHADOW_SOFTNESS    1.5f  // PCF radius, texels (a constant angle seen from the light)
+#define SHADOW_SOFT_LIGHTS 2
+
+// Ambient occlusion: a volume of the static geometry's occupancy (voxelised at precalc, with
+// mips), traced as one cone along the normal; the robot as spheres per joint, per frame.
+#define AO_VOXEL      0.125f // metres per voxel side
+#define AO_CONE_STEPS 2      // samples along the cone, one per mip from mip 1: reach 2^steps voxels
+#define AO_STRENGTH   1.0f
+
+// Bloom: a dual-filter (Kawase) chain from a quarter of the size down BLOOM_LEVELS levels; the
+// glow is mixed into the radiance with weight BLOOM_STRENGTH before the tone curve (energy
+// preserving).
+#define BLOOM_LEVELS   5
+#define BLOOM_STRENGTH 0.05f
+
+// Exposure for each space (the camera's: the room, the corridor dark or lit), keyed rather than
+// adapted: src/render/look.h says why, README ("The look") how they were measured.
+#define EXPOSURE_ROOM          5.5f
+#define EXPOSURE_CORRIDOR_DARK 8.0f
+#define EXPOSURE_CORRIDOR_LIT  0.9f
+
+// Grading (post.frag), in the display-encoded output: film grain of +-GRAIN_AMOUNT (triangular
+// noise, fresh each frame), a vignette darkening the corners by VIGNETTE_AMOUNT, a chromatic
+// aberration shifting red out and blue in by CHROMATIC_ABERRATION of the distance to the centre.
+#define GRAIN_AMOUNT         0.012f
+#define VIGNETTE_AMOUNT      0.35f
+#define CHROMATIC_ABERRATION 0.003f

@@ -4,6 +4,7 @@
 #pragma once
 #include "config.h"
 #include "content/mesh.h"
+#include "layout.glsl"
 #include <glm/glm.hpp>
 
 // One layer of the material texture array each; a vertex's `material` byte is this index.
@@ -17,9 +18,10 @@ enum MaterialId {
     MAT_CRATE,        // room: painted steel crates
     MAT_PIPE,         // room and corridor: painted, rusting pipes
     MAT_FRAME,        // the doorway frame: hazard stripes, rivets
-    MAT_LAMP,         // light fittings: bright albedo
+    MAT_LAMP,         // light fittings: a diffuser that glows with its light (MAT_LAMP + light)
     MATERIAL_COUNT
 };
+static_assert(MAT_ROBOT_EYE == LAYOUT_MAT_ROBOT_EYE, "shaders/layout.glsl: the glowing visor");
 
 // Robot materials carry no normal map: their normal layer is flat (128,128,255).
 // Robot UVs put chamfer faces on the stripe u in [ROBOT_STRIPE_U, 1] of the robot textures.
@@ -36,9 +38,11 @@ unsigned hash_u32(unsigned x); // integer mixing hash (for lattice noise, per-br
 
 // ---- textures --------------------------------------------------------------------------------
 // Writes TEXTURE_SIZE^2 RGBA8 texels into each of the three maps (the caller allocates):
-//   albedo:  rgb = base colour, sRGB-encoded (upload as GL_SRGB8_ALPHA8), a = 255
+//   albedo:  rgb = base colour, sRGB-encoded (upload as GL_SRGB8_ALPHA8), a = metalness
 //   surface: r = metalness, g = roughness (perceptual, the shader squares it), b = height, a = 255
-//   normal:  tangent-space normal * 0.5 + 0.5 (x along +u, y along +v), a = 255
+//   normal:  tangent-space normal * 0.5 + 0.5 (x along +u, y along +v), a = roughness
+// The renderer uploads the albedo and normal maps only (render/materials.h): their alphas carry
+// what the shading reads of the surface map.
 // Row y of a map is texture v = (y + 0.5) / TEXTURE_SIZE (upload row 0 first).
 void content_generate_texture(int material, unsigned char* albedo, unsigned char* surface,
                               unsigned char* normal);

@@ -40,8 +40,25 @@ float light_level(const Light& light, float time)
 {
     if (light.on_time == 0) return light.intensity;
     if (time <= light.on_time) return 0;
-    float since = time - light.on_time;
-    return since >= LIGHT_WARM_UP ? light.intensity : light.intensity * since / LIGHT_WARM_UP;
+    // The start in slots of LIGHT_FLICKER / 9 s: bit k of a pattern says whether the tube is lit
+    // in slot k (a strike, drop-outs, a stutter, then it holds). Four rhythms, chosen by where
+    // the light hangs, so that neighbours do not blink in step.
+    static const unsigned short rhythm[4] = {0x1CB, 0x1AD, 0x1D3, 0x1B5};
+    int slot = int((time - light.on_time) * (9 / LIGHT_FLICKER));
+    if (slot >= 9) return light.intensity;
+    return rhythm[int(light.position.z) & 3] >> slot & 1 ? light.intensity : 0;
+}
+
+glm::vec3 light_fixture_half(int fixture)
+{
+    return fixture == FIXTURE_ROOM_PANEL ? glm::vec3(0.6f, 0.05f, 0.15f)
+                                         : glm::vec3(0.3f, 0.04f, 0.12f);
+}
+
+float light_emission(const Light& light, float intensity_now)
+{
+    glm::vec3 half = light_fixture_half(light.fixture);
+    return intensity_now / (4 * half.x * half.z * LAMP_DIFFUSER_ALBEDO);
 }
 
 glm::vec3 light_group_probe(int group)

@@ -28,10 +28,22 @@ struct Light {
 // The table (built on first use; POD, no constructor runs).
 const Light* light_table();
 
-// A light's level at `time`: 0 before on_time, then a linear warm-up to its intensity over
-// LIGHT_WARM_UP seconds (lights on from the start are at full intensity at once).
-const float LIGHT_WARM_UP = 0.2f;
+// A light's level at `time`: 0 before on_time, then a fluorescent tube's start over
+// LIGHT_FLICKER seconds (the tube strikes and drops out a few times, each light in its own
+// rhythm), then its intensity (lights on from the start are at full intensity at once).
+const float LIGHT_FLICKER = 0.45f;
 float light_level(const Light& light, float time);
+
+// The fixture (content/room.cpp builds it): a diffuser box of these half extents (metres), its
+// top against the ceiling above the light. Its lit face glows with the light: the emitted
+// radiance is the light's intensity now spread over the diffuser's area (a Lambert panel of
+// area A and radiance L has intensity L A), divided by the diffuser's albedo because the scene
+// program scales emission by the albedo it samples (so the dark rim does not glow).
+const float LAMP_DIFFUSER_ALBEDO = 0.75f;
+glm::vec3 light_fixture_half(int fixture);
+float light_emission(const Light& light, float intensity_now);
+// The robot's visor when it glows fully (FrameInputs::visor_glow = 1): radiance per albedo.
+const float VISOR_EMISSION = 6.f;
 
 // The group's probe point: the room's centre and a point in the corridor's near part, 1.2 m up
 // (the robot's chest; probes see the room without the robot). Surfaces blend from the room's

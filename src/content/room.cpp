@@ -57,10 +57,17 @@ void content_build_room(Mesh& m)
                   glm::vec3(2 * ROOM, 0, 0), TREAD_UV_SCALE, MAT_TREAD_PLATE);
     mesh_add_quad(m, glm::vec3(-ROOM, ROOM_H, -ROOM), glm::vec3(2 * ROOM, 0, 0),
                   glm::vec3(0, 0, 2 * ROOM), TREAD_UV_SCALE, MAT_TREAD_PLATE);
-    mesh_add_quad(m, glm::vec3(-CW, 0, ROOM), glm::vec3(0, 0, CEND - ROOM), glm::vec3(2 * CW, 0, 0),
-                  TREAD_UV_SCALE, MAT_TREAD_PLATE);
-    mesh_add_quad(m, glm::vec3(-CW, CH, ROOM), glm::vec3(2 * CW, 0, 0),
-                  glm::vec3(0, 0, CEND - ROOM), TREAD_UV_SCALE, MAT_TREAD_PLATE);
+    // The corridor's long faces in MESH_SLICE lengths, so that the renderer can light each
+    // length with the lamps that reach it (render/gpu_mesh.h); their UVs continue across.
+    for (float z = ROOM; z < CEND - 0.01f; z += MESH_SLICE) {
+        glm::vec3 along(0, 0, glm::min(MESH_SLICE, CEND - z));
+        mesh_add_quad(m, glm::vec3(-CW, 0, z), along, glm::vec3(2 * CW, 0, 0), TREAD_UV_SCALE,
+                      MAT_TREAD_PLATE);
+        mesh_add_quad(m, glm::vec3(-CW, CH, z), glm::vec3(2 * CW, 0, 0), along, TREAD_UV_SCALE,
+                      MAT_TREAD_PLATE);
+        wall(m, -CW, z + along.z, -CW, z, 0, CH);
+        wall(m, CW, z, CW, z + along.z, 0, CH);
+    }
     // Brick walls, all facing in; the front wall (z = 4) leaves the corridor's mouth open.
     wall(m, -ROOM, -ROOM, ROOM, -ROOM, 0, ROOM_H);
     wall(m, -ROOM, ROOM, -ROOM, -ROOM, 0, ROOM_H);
@@ -68,8 +75,6 @@ void content_build_room(Mesh& m)
     wall(m, ROOM, ROOM, CW, ROOM, 0, ROOM_H);
     wall(m, -CW, ROOM, -ROOM, ROOM, 0, ROOM_H);
     wall(m, CW, ROOM, -CW, ROOM, CH, ROOM_H);
-    wall(m, -CW, CEND, -CW, ROOM, 0, CH);
-    wall(m, CW, ROOM, CW, CEND, 0, CH);
     wall(m, CW, CEND, -CW, CEND, 0, CH);
     // Doorway frame at the corridor's mouth: two posts and a lintel, hazard stripes (world UVs).
     for (int s = -1; s <= 1; s += 2)
@@ -90,14 +95,16 @@ void content_build_room(Mesh& m)
     crate(m, -1.95f, 0, -3.25f, 0.4f, -0.2f);
     crate(m, 3.0f, 0, 2.4f, 0.45f, 0.17f);
     crate(m, 3.15f, 0, 1.35f, 0.3f, -0.3f);
-    // Light fittings: bright diffusers on the ceiling, above each point light.
+    // Light fittings: diffusers on the ceiling, above each point light. Light i's fixture
+    // carries material MAT_LAMP + i: it samples the lamp layer and glows with light i
+    // (render/materials.h, shaders/scene.frag), no vertex field needed.
     const Light* lights = light_table();
     for (int i = 0; i < LIGHT_COUNT; ++i) {
-        bool room = lights[i].fixture == FIXTURE_ROOM_PANEL;
-        float top = room ? ROOM_H : CH;
-        glm::vec3 half = room ? glm::vec3(0.6f, 0.05f, 0.15f) : glm::vec3(0.3f, 0.04f, 0.12f);
+        float top = lights[i].fixture == FIXTURE_ROOM_PANEL ? ROOM_H : CH;
+        glm::vec3 half = light_fixture_half(lights[i].fixture);
         glm::vec3 at = lights[i].position;
-        content_add_block(m, glm::vec3(at.x, top - half.y, at.z), half, 1, 1, 0.01f, 1, MAT_LAMP);
+        content_add_block(m, glm::vec3(at.x, top - half.y, at.z), half, 1, 1, 0.01f, 1,
+                          (unsigned char)(MAT_LAMP + i));
     }
 }
 

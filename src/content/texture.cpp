@@ -6,6 +6,7 @@
 // roughness, height in [0, 1]); the normal map comes from the float height (thesis 3.2), so
 // it does not carry the 8-bit steps of the stored height.
 #include "content/content.h"
+#include "content/lights.h"
 #include <math.h>
 #include <string.h>
 
@@ -116,13 +117,19 @@ void gen_tread(Planes& p)
             int i = y * N + x;
             float h = tread_lens(x, y);
             p.height[i] = h;
-            // Dirt settles between the bumps; the bumps' tops are polished by feet.
-            float dirt = smooth01((fbm(x, y, 8, 4, 21) - 0.5f) * 3) * (1 - h);
+            // Grime settles in patches and between the bumps, and is no metal: dark, rough,
+            // diffuse (it is where the lamps' shadows read). The bare steel between has a steel's
+            // reflectance (F0 about 0.6) and a fairly fine polish; the bumps' tops, polished by
+            // feet, are the finest. So the floor reads as metal: sharp-ish reflections with dark
+            // grime between, not a uniform frosted sheen.
+            float patches = smooth01((fbm(x, y, 2, 6, 21) - 0.45f) * 4);
+            float dirt = patches * (1 - 0.8f * h);
             float grain = fbm(x, y, 64, 2, 22);
-            float base = 0.58f + 0.08f * grain - 0.35f * dirt;
-            set_rgb(p, i, base, base, base * 1.03f);
-            p.metal[i] = 0.95f - 0.5f * dirt;
-            p.rough[i] = 0.32f + 0.12f * grain + 0.45f * dirt - 0.12f * h;
+            float steel = 0.56f + 0.1f * grain, grime = 0.07f + 0.05f * grain;
+            float base = steel + (grime - steel) * dirt;
+            set_rgb(p, i, base, base * 0.98f, base * (1.02f - 0.1f * dirt));
+            p.metal[i] = 0.95f - 0.9f * dirt;
+            p.rough[i] = 0.3f + 0.12f * grain + 0.45f * dirt - 0.12f * h;
         }
     scratches(p.rough, rng, 150, 80, -0.25f, 0);
 }
@@ -348,7 +355,7 @@ void gen_lamp(Planes& p)
             float fx = (x + 0.5f) / N, fy = (y + 0.5f) / N;
             float border = glm::min(glm::min(fx, 1 - fx), glm::min(fy, 1 - fy));
             float rim = smooth01((0.06f - border) / 0.01f);
-            float c = glm::mix(1.0f, 0.05f, rim);
+            float c = glm::mix(LAMP_DIFFUSER_ALBEDO, 0.05f, rim); // (its glow: content/lights.h)
             set_rgb(p, i, c, c * 0.97f, c * 0.9f);
             p.metal[i] = rim * 0.8f;
             p.rough[i] = 0.25f;
@@ -413,14 +420,15 @@ void content_generate_texture(int material, unsigned char* albedo, unsigned char
         a[0] = to_byte(glm::pow(glm::clamp(p.r[i], 0.f, 1.f), 1 / 2.2f));
         a[1] = to_byte(glm::pow(glm::clamp(p.g[i], 0.f, 1.f), 1 / 2.2f));
         a[2] = to_byte(glm::pow(glm::clamp(p.b[i], 0.f, 1.f), 1 / 2.2f));
-        a[3] = 255;
         unsigned char* s = surface + 4 * i;
         s[0] = to_byte(p.metal[i]);
         s[1] = to_byte(glm::clamp(p.rough[i], 0.04f, 1.f));
         s[2] = to_byte(p.height[i]);
         s[3] = 255;
+        a[3] = s[0];
     }
     height_to_normal_map(p.height, N, normal_strength[material], normal);
+    for (int i = 0; i < N * N; ++i) normal[4 * i + 3] = surface[4 * i + 1];
     delete[] mem;
 }
 

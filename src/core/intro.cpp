@@ -8,12 +8,17 @@
 #include "core/edit.h"
 #include "core/stats.h"
 #include "precompute/ibl.h"
+#include "precompute/occlusion.h"
+#include "render/aa_pass.h"
+#include "render/bloom_pass.h"
 #include "render/frame_targets.h"
 #include "render/loading_bar.h"
 #include "render/overlay_pass.h"
 #include "render/post_pass.h"
 #include "render/probe_pass.h"
 #include "render/scene_pass.h"
+#include "render/shadow_pass.h"
+#include "render/value_check_pass.h"
 #include "scenes/scene.h"
 #include <string.h>
 
@@ -36,13 +41,19 @@ FrameInputs edit_inputs;
 // line here.
 typedef void (*Pass)(const World& world, const FrameInputs& frame, FrameTargets& targets);
 const Pass PASSES[] = {
-    scene_pass, // the PBR scene into the HDR target
-    post_pass,  // tone map into the caller's framebuffer
+    shadow_pass, // the robot into the shadow cubes of the lights that light it most
+    scene_pass,  // the PBR scene into the HDR target
+    bloom_pass,  // the HDR target's glow: a mip chain down and up
+#if INTRO_HOST_GL
+    value_check_pass, // NaN / Inf / absurd-value markers, where the runner switches them on
+#endif
+    post_pass,    // bloom mixed in, exposure, tone curve, grading
+    aa_pass,      // FXAA into the caller's framebuffer
     overlay_pass, // text, the robot's view frame, flashes and fades over it
 };
 
 // Each stage's share of the loading bar, in percent (roughly its time on a slow machine).
-const unsigned char STAGE_SHARE[STAGE_COUNT] = {45, 5, 5, 10, 10, 15, 5, 5, 10};
+const unsigned char STAGE_SHARE[STAGE_COUNT] = {35, 5, 5, 10, 10, 10, 5, 5, 5, 5, 5};
 
 struct Precalc {
     ProgressFn progress;
@@ -77,11 +88,12 @@ bool generate_textures(Precalc& precalc)
 {
     Materials& materials = world.content_materials;
     materials = materials_create(TEXTURE_SIZE, MATERIAL_COUNT);
+    materials.lamp_layer = MAT_LAMP; // the lamps glow (render/materials.h)
     int bytes = TEXTURE_SIZE * TEXTURE_SIZE * 4;
     unsigned char* maps = new unsigned char[bytes * 3];
     for (int layer = 0; layer < MATERIAL_COUNT; ++layer) {
         content_generate_texture(layer, maps, maps + bytes, maps + 2 * bytes);
-        materials_upload(materials, layer, maps, maps + bytes, maps + 2 * bytes);
+        materials_upload(materials, layer, maps, maps + 2 * bytes);
         if (!precalc.within(float(layer + 1) / MATERIAL_COUNT)) return false;
     }
     delete[] maps;
@@ -115,6 +127,8 @@ bool init(const Scene& the_scene, ProgressFn progress, void* user)
     if (!precalc.begin(STAGE_TEXTURES)) return false;
     if (!scene_pass_init() || !post_pass_init() || !ibl_init()) return false;
     if (!overlay_pass_init()) return false;
+    if (!shadow_pass_init() || !occlusion_init() || !bloom_pass_init() || !aa_pass_init())
+        return false;
     if (!generate_textures(precalc)) return false;
     if (!precalc.begin(STAGE_MESHES)) return false;
     generate_meshes();
@@ -137,6 +151,11 @@ bool init(const Scene& the_scene, ProgressFn progress, void* user)
     ibl.brdf_lut = ibl_brdf_lut();
     // the scene
     if (!precalc.begin(STAGE_SCENE) || !scene->build(world)) return false;
+    // what the scene's static geometry occludes
+    if (!precalc.begin(STAGE_SHADOWS)) return false;
+    shadow_bake(world);
+    if (!precalc.begin(STAGE_OCCLUSION)) return false;
+    occlusion_bake(world);
     STAT(intro_stats.lights = LIGHT_COUNT);
     STAT(intro_stats.joints = JOINT_COUNT);
     if (!precalc.begin(STAGE_SONG)) return false;
@@ -183,6 +202,11 @@ const Stats& stats() { return intro_stats; }
 #endif
 
 const IblMaps& lighting() { return world.ibl; }
+
+#if INTRO_HOST_GL
+World& the_world() { return world; }
+const FrameTargets& frame_targets() { return targets; }
+#endif
 
 void draw_loading_bar(float fraction, const Viewport& viewport)
 {

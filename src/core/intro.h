@@ -2,6 +2,8 @@
 // link this same code; none of it includes a platform header. Data flows one way:
 // generate (content) -> precompute (IBL) -> per frame: evaluate (scene) -> passes (render).
 #pragma once
+#include "config.h"
+#include "render/frame_targets.h"
 #include "render/viewport.h"
 #include "render/world.h"
 
@@ -16,6 +18,8 @@ enum PrecalcStage {
     STAGE_PREFILTER,  // GGX pre-filtered mips
     STAGE_BRDF_LUT,   // split-sum lookup table (eq. 3.2-3.4)
     STAGE_SCENE,      // what the scene adds and draws (src/scenes)
+    STAGE_SHADOWS,    // the static lights' shadow cubes of the scene's static drawables
+    STAGE_OCCLUSION,  // the static drawables' occupancy volume (ambient occlusion)
     STAGE_SONG,       // waits for the song (src/audio), rendered on worker threads since init began
     STAGE_COUNT
 };
@@ -50,6 +54,12 @@ const Stats& stats();
 // The image based lighting maps init built (render/world.h), for `intro-headless dump` and
 // the tests.
 const IblMaps& lighting();
+
+#if INTRO_HOST_GL
+// What init built and the last frame's targets, for the tests and the runner's checks.
+World& the_world();
+const FrameTargets& frame_targets();
+#endif
 
 // A progress bar in the bound framebuffer (used by the platform's ProgressFn).
 void draw_loading_bar(float fraction, const Viewport& viewport);

@@ -70,7 +70,9 @@
     X(NamedFramebufferTexture, PFNGLNAMEDFRAMEBUFFERTEXTUREPROC)                                   \
     X(NamedFramebufferTextureLayer, PFNGLNAMEDFRAMEBUFFERTEXTURELAYERPROC)                         \
     X(DispatchCompute, PFNGLDISPATCHCOMPUTEPROC)                                                   \
-    X(MemoryBarrier, PFNGLMEMORYBARRIERPROC)
+    X(MemoryBarrier, PFNGLMEMORYBARRIERPROC)                                                       \
+    X(Uniform1fv, PFNGLUNIFORM1FVPROC)                                                             \
+    X(CopyImageSubData, PFNGLCOPYIMAGESUBDATAPROC)
 
 // Entry points only the runner and the tests call (read-backs, timing, renderer names, debug
 // output): kept out of the exes' name tables (INTRO_HOST_GL).
@@ -84,7 +86,8 @@
     X(GetNamedBufferSubData, PFNGLGETNAMEDBUFFERSUBDATAPROC)                                       \
     X(BindBufferBase, PFNGLBINDBUFFERBASEPROC)                                                     \
     X(GetTextureImage, PFNGLGETTEXTUREIMAGEPROC)                                                   \
-    X(DebugMessageCallback, PFNGLDEBUGMESSAGECALLBACKPROC)
+    X(DebugMessageCallback, PFNGLDEBUGMESSAGECALLBACKPROC)                                         \
+    X(NamedBufferSubData, PFNGLNAMEDBUFFERSUBDATAPROC)
 #endif
 
 struct GlApi {

@@ -37,6 +37,10 @@ struct FrameInputs {
     float exposure;
 
     // ---- the look (issue 13: emission, exposure per space, ...): fields added here ----------
+    // The robot's visor glow, 0 (dark) to 1 (VISOR_EMISSION, content/lights.h). The intro's
+    // default (scene_from_story): on while the camera is in the robot's eyes (rig_eye()),
+    // fading out over the first metre away from them.
+    float visor_glow;
 
     // ---- direction (issue 14: fades, cards, the robot's view HUD, ...): fields added here ----
     // Drawn over the tone-mapped picture (src/render/overlay_pass), in this order: the text,

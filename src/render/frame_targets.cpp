@@ -14,6 +14,15 @@ Viewport letterbox(const Viewport& outer)
     return box;
 }
 
+// (Re)allocates `target` at `width` x `height` (at least 1 x 1) unless it has that size.
+static void fit(RenderTarget& target, GLenum format, int width, int height, bool depth)
+{
+    width += !width, height += !height;
+    if (target.width == width && target.height == height && target.framebuffer) return;
+    if (target.framebuffer) gl_render_target_free(target);
+    target = gl_render_target(format, width, height, depth);
+}
+
 void frame_targets_prepare(FrameTargets& t, const Viewport& viewport)
 {
     int output = 0;
@@ -21,8 +30,15 @@ void frame_targets_prepare(FrameTargets& t, const Viewport& viewport)
     t.output = unsigned(output);
     t.outer = viewport;
     t.box = letterbox(viewport);
-    if (t.hdr.width != t.box.width || t.hdr.height != t.box.height) {
-        if (t.hdr.framebuffer) gl_render_target_free(t.hdr);
-        t.hdr = gl_render_target(GL_RGBA16F, t.box.width, t.box.height, true);
+    int w = t.box.width, h = t.box.height;
+    fit(t.hdr, GL_RGBA16F, w, h, true);
+#if LOOK_FXAA
+    fit(t.ldr, GL_RGBA8, w, h, false);
+#endif
+#if LOOK_BLOOM
+    for (int level = 0; level < BLOOM_LEVELS; ++level) {
+        fit(t.bloom_down[level], GL_RGBA16F, w >> (level + 2), h >> (level + 2), false);
+        fit(t.bloom_up[level], GL_RGBA16F, w >> (level + 2), h >> (level + 2), false);
     }
+#endif
 }

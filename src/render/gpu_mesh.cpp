@@ -4,6 +4,42 @@
 #include "layout.glsl"
 #include <stddef.h>
 
+// Sorts the triangles into slices along z by their first vertex (a counting sort), each slice's
+// box from all its vertices.
+static void slice(const Mesh& mesh, GpuMesh& gpu, unsigned* sorted)
+{
+    float z0 = 1e30f, z1 = -1e30f;
+    for (int i = 0; i < mesh.vertex_count; ++i) {
+        float z = mesh.vertices[i].position.z;
+        z0 = z < z0 ? z : z0, z1 = z > z1 ? z : z1;
+    }
+    float length = (z1 - z0) / MESH_SLICES_MAX;
+    length = length > MESH_SLICE ? length : MESH_SLICE;
+    int n = int((z1 - z0) / length) + 1, triangles = mesh.index_count / 3;
+    gpu.slice_count = n > MESH_SLICES_MAX ? MESH_SLICES_MAX : n;
+    int at[MESH_SLICES_MAX + 1] = {};
+    unsigned char* of = new unsigned char[triangles];
+    for (int t = 0; t < triangles; ++t) {
+        int k = int((mesh.vertices[mesh.indices[t * 3]].position.z - z0) / length);
+        of[t] = (unsigned char)(k < gpu.slice_count ? k : gpu.slice_count - 1);
+        ++at[of[t] + 1];
+    }
+    for (int k = 0; k < gpu.slice_count; ++k) {
+        at[k + 1] += at[k];
+        gpu.slices[k] = {at[k] * 3, (at[k + 1] - at[k]) * 3, glm::vec3(1e30f), glm::vec3(-1e30f)};
+    }
+    for (int t = 0; t < triangles; ++t) {
+        MeshSlice& s = gpu.slices[of[t]];
+        unsigned* to = sorted + at[of[t]]++ * 3;
+        for (int v = 0; v < 3; ++v) {
+            to[v] = mesh.indices[t * 3 + v];
+            glm::vec3 p = mesh.vertices[to[v]].position;
+            s.lo = glm::min(s.lo, p), s.hi = glm::max(s.hi, p);
+        }
+    }
+    delete[] of;
+}
+
 GpuMesh gpu_mesh_upload(const Mesh& mesh)
 {
     GpuMesh gpu;
@@ -12,8 +48,11 @@ GpuMesh gpu_mesh_upload(const Mesh& mesh)
     STAT(intro_stats.triangles += mesh.index_count / 3);
     gl.CreateBuffers(1, &gpu.vertex_buffer);
     gl.NamedBufferStorage(gpu.vertex_buffer, sizeof(Vertex) * mesh.vertex_count, mesh.vertices, 0);
+    unsigned* sorted = new unsigned[mesh.index_count];
+    slice(mesh, gpu, sorted);
     gl.CreateBuffers(1, &gpu.index_buffer);
-    gl.NamedBufferStorage(gpu.index_buffer, sizeof(unsigned) * mesh.index_count, mesh.indices, 0);
+    gl.NamedBufferStorage(gpu.index_buffer, sizeof(unsigned) * mesh.index_count, sorted, 0);
+    delete[] sorted;
     gl.CreateVertexArrays(1, &gpu.vertex_array);
     unsigned va = gpu.vertex_array;
     gl.VertexArrayVertexBuffer(va, 0, gpu.vertex_buffer, 0, sizeof(Vertex));
@@ -53,4 +92,11 @@ void gpu_mesh_draw(const GpuMesh& mesh)
 {
     gl.BindVertexArray(mesh.vertex_array);
     gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, 0);
+}
+
+void gpu_mesh_draw_slice(const GpuMesh& mesh, int slice)
+{
+    gl.BindVertexArray(mesh.vertex_array);
+    gl.DrawElements(GL_TRIANGLES, mesh.slices[slice].count, GL_UNSIGNED_INT,
+                    (void*)(mesh.slices[slice].first * sizeof(unsigned)));
 }

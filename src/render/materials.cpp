@@ -24,20 +24,20 @@ Materials materials_create(int size, int layers)
     Materials m;
     m.size = size;
     m.layers = layers;
+    m.lamp_layer = -1;
     STAT(intro_stats.textures += layers);
-    m.albedo = gl_texture_array(GL_SRGB8_ALPHA8, size, layers);
-    m.surface = gl_texture_array(GL_RGBA8, size, layers);
+    m.albedo = gl_texture_array(GL_SRGB8_ALPHA8, size, layers); // (alpha stays linear)
     m.normal = gl_texture_array(GL_RGBA8, size, layers);
     return m;
 }
 
 void materials_upload(const Materials& m, int layer, const unsigned char* albedo,
-                      const unsigned char* surface, const unsigned char* normal)
+                      const unsigned char* normal)
 {
-    const unsigned textures[3] = {m.albedo, m.surface, m.normal};
-    const unsigned char* data[3] = {albedo, surface, normal};
+    const unsigned textures[2] = {m.albedo, m.normal};
+    const unsigned char* data[2] = {albedo, normal};
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 2; ++i)
         gl.TextureSubImage3D(textures[i], 0, 0, 0, layer, m.size, m.size, 1, GL_RGBA,
                              GL_UNSIGNED_BYTE, data[i]);
 }
@@ -45,7 +45,6 @@ void materials_upload(const Materials& m, int layer, const unsigned char* albedo
 void materials_finish(const Materials& m)
 {
     gl.GenerateTextureMipmap(m.albedo);
-    gl.GenerateTextureMipmap(m.surface);
     gl.GenerateTextureMipmap(m.normal);
 }
 
@@ -53,16 +52,14 @@ void materials_upload_constant(const Materials& m, int layer, glm::vec3 albedo, 
                                float roughness)
 {
     int texels = m.size * m.size;
-    unsigned char* maps = new unsigned char[texels * 12];
+    unsigned char* maps = new unsigned char[texels * 8];
     for (int i = 0; i < texels; ++i) {
         unsigned char* a = maps + i * 4;
-        unsigned char* s = a + texels * 4;
-        unsigned char* n = s + texels * 4;
+        unsigned char* n = a + texels * 4;
         a[0] = srgb_byte(albedo.x), a[1] = srgb_byte(albedo.y), a[2] = srgb_byte(albedo.z);
-        s[0] = unit_byte(metalness), s[1] = unit_byte(roughness), s[2] = 0;
-        n[0] = n[1] = 128, n[2] = 255;
-        a[3] = s[3] = n[3] = 255;
+        a[3] = unit_byte(metalness);
+        n[0] = n[1] = 128, n[2] = 255, n[3] = unit_byte(roughness);
     }
-    materials_upload(m, layer, maps, maps + texels * 4, maps + texels * 8);
+    materials_upload(m, layer, maps, maps + texels * 4);
     delete[] maps;
 }

@@ -1,4 +1,5 @@
 #include "render/post_pass.h"
+#include "config.h"
 #include "gl/gl_util.h"
 #include "layout.glsl"
 #include "shaders.h"
@@ -18,17 +19,32 @@ void draw_full_screen_triangle()
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void post_pass(const World&, const FrameInputs& frame, FrameTargets& targets)
+void post_output_begin(const FrameTargets& targets)
 {
     gl.BindFramebuffer(GL_FRAMEBUFFER, targets.output);
     const Viewport& outer = targets.outer;
     gl.Viewport(outer.x, outer.y, outer.width, outer.height);
+    gl.ClearColor(0, 0, 0, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT);
     const Viewport& box = targets.box;
     gl.Viewport(box.x, box.y, box.width, box.height);
     gl.Disable(GL_DEPTH_TEST);
+}
+
+void post_pass(const World&, const FrameInputs& frame, FrameTargets& targets)
+{
+#if LOOK_FXAA
+    // Into the AA pass's source, box-sized.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, targets.ldr.framebuffer);
+    gl.Viewport(0, 0, targets.box.width, targets.box.height);
+    gl.Disable(GL_DEPTH_TEST);
+#else
+    post_output_begin(targets);
+#endif
     gl.UseProgram(post_program);
     gl.BindTextureUnit(TEX_POST_HDR, targets.hdr.color);
+    gl.BindTextureUnit(TEX_POST_BLOOM, targets.bloom_up[0].color);
     gl.Uniform1f(U_POST_EXPOSURE, frame.exposure);
+    gl.Uniform1f(U_POST_TIME, frame.music_time);
     draw_full_screen_triangle();
 }

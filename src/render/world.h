@@ -33,6 +33,21 @@ struct World {
     // Drawn behind everything before the drawables (null: the clear colour). A pointer, so that
     // the compo exe, whose scene has none, links no background program.
     void (*background)(const World& world, const glm::mat4& view_projection);
+
+    // ---- the look (issue 13) ----------------------------------------------------------------
+    // Set by the scene's build, for the bakes that follow it: the lights whose static shadows
+    // are baked (FrameInputs::lights[i] must then sit at shadow_lights[i]), and the box the
+    // ambient occlusion volume covers (empty: no volume).
+    glm::vec3 shadow_lights[LIGHT_MAX];
+    int shadow_light_count;
+    // How far the lights reach (metres; 0: no limit): the falloff is windowed to zero there, and
+    // each slice of a static mesh is lit by the lights within reach (render/gpu_mesh.h).
+    float light_range;
+    glm::vec3 occlusion_min, occlusion_max;
+    // Baked after the scene's build (core: the shadow and occlusion stages): the shadow cubes
+    // (a depth cube map array: a cube per shadow light, then SHADOW_CASTERS cubes that the
+    // shadow pass redraws per frame with the robot) and the occupancy volume (R8, 3D, mips).
+    unsigned shadow_cubes, occlusion;
 };
 
 // Adds a drawable to the world's list.

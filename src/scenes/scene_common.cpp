@@ -1,5 +1,7 @@
 #include "scenes/scene.h"
 #include "config.h"
+#include "content/room_dimensions.h"
+#include "render/look.h"
 #include <string.h>
 
 const Scene* scene_find(const char* name)
@@ -14,6 +16,15 @@ void scene_add_content(World& world)
     world.materials = &world.content_materials;
     world_add(world, world.room, false);
     world_add(world, world.robot, true);
+    // The look: every light of the table casts shadows; the occlusion volume spans the room and
+    // the corridor (a metre of margin, its low corner on whole metres so that the floor and the
+    // room's walls fall on the coarsest mip's cell boundaries).
+    const Light* table = light_table();
+    for (int i = 0; i < LIGHT_COUNT; ++i) world.shadow_lights[i] = table[i].position;
+    world.shadow_light_count = LIGHT_COUNT;
+    world.light_range = LIGHT_RANGE;
+    world.occlusion_min = glm::vec3(-ROOM_HALF - 1, -1, -ROOM_HALF - 1);
+    world.occlusion_max = glm::vec3(ROOM_HALF + 1, ROOM_H + 1, CORRIDOR_END + 1);
 }
 
 void scene_set_lights(const float* intensity, FrameInputs& frame)
@@ -42,5 +53,8 @@ void scene_from_story(const StoryFrame& story, FrameInputs& frame)
     frame.far_plane = 100.f;
     memcpy(frame.joints, story.joints, sizeof frame.joints);
     scene_set_lights(story.light_intensity, frame);
-    frame.exposure = EXPOSURE;
+    // The look's defaults (render/look.h): exposure by the camera's space, the visor's glow.
+    glm::vec3 forward = -glm::vec3(frame.view[0][2], frame.view[1][2], frame.view[2][2]);
+    frame.exposure = look_exposure(frame.eye, forward, frame.ibl[LIGHT_GROUP_CORRIDOR]);
+    frame.visor_glow = look_visor_glow(frame.eye, frame.joints);
 }

@@ -586,7 +586,8 @@ TEST(AnimationTimeline, LightsSwitchOnInOrder)
             }
             if (switched[i] < 0 && frame.light_intensity[i] >= 0.5f * lights[i].intensity)
                 switched[i] = t;
-            if (switched[i] >= 0 && i >= ROOM_LIGHT_COUNT)
+            // (a fluorescent start: the tube may drop out within LIGHT_FLICKER of striking)
+            if (switched[i] >= 0 && i >= ROOM_LIGHT_COUNT && t > switched[i] + LIGHT_FLICKER)
                 ASSERT_GE(frame.light_intensity[i], 0.5f * lights[i].intensity)
                     << "light " << i << " went off";
         }

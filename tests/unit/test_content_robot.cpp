@@ -2,6 +2,7 @@
 #include "animation/rig.h"
 #include "content/content.h"
 #include "content/lights.h"
+#include "content/room_dimensions.h"
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <math.h>
@@ -320,7 +321,7 @@ TEST(ContentRoom, StaticShellCorridorAndLights)
         EXPECT_EQ(v.weights.x, 1.0f);
         EXPECT_EQ(v.weights.y + v.weights.z, 0.0f);
         EXPECT_EQ(v.joints[0] | v.joints[1] | v.joints[2], 0);
-        EXPECT_LT(v.material, MATERIAL_COUNT);
+        EXPECT_LT(v.material, MAT_LAMP + LIGHT_COUNT); // light i's fixture: MAT_LAMP + i
         EXPECT_NEAR(glm::length(v.normal), 1, 1e-4f);
         EXPECT_LT(fabsf(glm::dot(v.normal, v.tangent)), 1e-3f);
         lo = glm::min(lo, v.position);
@@ -336,8 +337,10 @@ TEST(ContentRoom, StaticShellCorridorAndLights)
             EXPECT_NEAR(v.normal.y, 0, 1e-6f);
         }
     }
-    EXPECT_EQ(floor_up, 8);     // room + corridor floors
-    EXPECT_EQ(ceiling_down, 8); // and ceilings
+    // The room's floor, and the corridor's in MESH_SLICE lengths (render/gpu_mesh.h); ceilings.
+    const int corridor_lengths = int(ceilf((CORRIDOR_END - ROOM_HALF) / MESH_SLICE - 0.01f));
+    EXPECT_EQ(floor_up, 4 * (1 + corridor_lengths));
+    EXPECT_EQ(ceiling_down, 4 * (1 + corridor_lengths));
     EXPECT_NEAR(lo.y, 0, 1e-6f);
     EXPECT_GE(hi.z - 4.0f, 45.0f); // the corridor beyond the room
     check_winding(h.m);

@@ -260,14 +260,16 @@ TEST(ContentTexture, VisorIsDarkGlassWithALitStrip)
     EXPECT_LT(median(m.surface, 1, 0, main_end, 0, N / 4), 30); // glossy
 }
 
-TEST(ContentTexture, AllMapsOpaque)
+TEST(ContentTexture, SurfaceOpaqueAndPackedIntoTheOtherMapsAlphas)
 {
+    // The renderer uploads the albedo and normal maps only: their alphas carry the surface
+    // map's metalness and roughness (render/materials.h).
     for (int m = 0; m < MATERIAL_COUNT; ++m) {
         Maps t(m);
         for (int i = 0; i < N * N; i += 97) {
-            ASSERT_EQ(t.albedo[4 * i + 3], 255);
             ASSERT_EQ(t.surface[4 * i + 3], 255);
-            ASSERT_EQ(t.normal[4 * i + 3], 255);
+            ASSERT_EQ(t.albedo[4 * i + 3], t.surface[4 * i + 0]);
+            ASSERT_EQ(t.normal[4 * i + 3], t.surface[4 * i + 1]);
             ASSERT_GE(t.normal[4 * i + 2], 128); // tangent-space normals face out of the surface
         }
     }

@@ -55,7 +55,9 @@ void check_interface(const Query& q, unsigned program, GLenum interface, const E
         GLenum type = GLenum(values[1]);
         bool unit = interface == GL_UNIFORM &&
                     (type == GL_SAMPLER_2D || type == GL_SAMPLER_2D_ARRAY ||
-                     type == GL_SAMPLER_CUBE || type == GL_IMAGE_2D || type == GL_IMAGE_CUBE);
+                     type == GL_SAMPLER_CUBE || type == GL_IMAGE_2D || type == GL_IMAGE_CUBE ||
+                     type == GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW || type == GL_SAMPLER_3D ||
+                     type == GL_IMAGE_3D);
         if (unit) q.GetUniformiv(program, values[0], &got);
         auto e = expected.find(n);
         ASSERT_NE(e, expected.end())
@@ -109,14 +111,58 @@ TEST_F(Layout, SceneProgram)
                      {"u_joints[0]", U_SCENE_JOINTS},
                      {"u_lights[0]", U_SCENE_LIGHTS},
                      {"u_albedo", TEX_ALBEDO},
-                     {"u_surface", TEX_SURFACE},
                      {"u_normal", TEX_NORMAL},
                      {"u_irradiance", TEX_IRRADIANCE},
                      {"u_prefiltered", TEX_PREFILTERED},
                      {"u_brdf_lut", TEX_BRDF_LUT},
                      {"u_corridor_irradiance", TEX_CORRIDOR_IRRADIANCE},
-                     {"u_corridor_prefiltered", TEX_CORRIDOR_PREFILTERED}},
+                     {"u_corridor_prefiltered", TEX_CORRIDOR_PREFILTERED},
+                     // the look
+                     {"u_light_shadow[0]", U_SCENE_LIGHT_SHADOW},
+                     {"u_emission[0]", U_SCENE_EMISSION},
+                     {"u_visor", U_SCENE_VISOR},
+                     {"u_occlusion_min", U_SCENE_OCCLUSION_MIN},
+                     {"u_occlusion_scale", U_SCENE_OCCLUSION_SCALE},
+                     {"u_sphere_count", U_SCENE_SPHERE_COUNT},
+                     {"u_spheres[0]", U_SCENE_SPHERES},
+                     {"u_probes", U_SCENE_PROBES},
+                     {"u_light_range", U_SCENE_LIGHT_RANGE},
+                     {"u_lamp_layer", U_SCENE_LAMP_LAYER},
+                     {"u_shadow", TEX_SHADOW},
+                     {"u_occlusion", TEX_OCCLUSION}},
                     "scene uniforms");
+}
+
+TEST_F(Layout, ShadowAndVoxelPrograms)
+{
+    unsigned shadow = linked(gl_program(shader_scene_vert, shader_shadow_frag));
+    unsigned voxel = linked(gl_program(shader_scene_vert, shader_voxel_frag));
+    ASSERT_TRUE(shadow && voxel);
+    const Expected vertex = {{"u_view_projection", U_SCENE_VIEW_PROJECTION},
+                             {"u_skinned", U_SCENE_SKINNED},
+                             {"u_joints[0]", U_SCENE_JOINTS}};
+    Expected expected = vertex;
+    expected["u_light"] = U_SHADOW_LIGHT;
+    check_interface(q, shadow, GL_UNIFORM, expected, "shadow uniforms");
+    expected = vertex;
+    expected["u_min"] = U_VOXEL_MIN;
+    expected["u_scale"] = U_VOXEL_SCALE;
+    expected["u_volume"] = IMG_VOXEL;
+    check_interface(q, voxel, GL_UNIFORM, expected, "voxel uniforms");
+}
+
+TEST_F(Layout, LookPrograms)
+{
+    unsigned bloom = linked(gl_program(shader_post_vert, shader_bloom_frag));
+    unsigned fxaa = linked(gl_program(shader_post_vert, shader_fxaa_frag));
+    unsigned check = linked(gl_compute_program(shader_value_check_comp));
+    ASSERT_TRUE(bloom && fxaa && check);
+    check_interface(
+        q, bloom, GL_UNIFORM,
+        {{"u_source", TEX_BLOOM_SOURCE}, {"u_detail", TEX_BLOOM_DETAIL}, {"u_up", U_BLOOM_UP}},
+        "bloom uniforms");
+    check_interface(q, fxaa, GL_UNIFORM, {{"u_source", TEX_AA_SOURCE}}, "fxaa uniforms");
+    check_interface(q, check, GL_UNIFORM, {{"u_image", IMG_CHECK}}, "value check uniforms");
 }
 
 TEST_F(Layout, FullScreenPrograms)
@@ -124,7 +170,11 @@ TEST_F(Layout, FullScreenPrograms)
     unsigned post = linked(gl_program(shader_post_vert, shader_post_frag));
     ASSERT_TRUE(post);
     check_interface(q, post, GL_PROGRAM_OUTPUT, {{"out_color", FRAG_COLOR}}, "post outputs");
-    check_interface(q, post, GL_UNIFORM, {{"u_exposure", U_POST_EXPOSURE}, {"u_hdr", TEX_POST_HDR}},
+    check_interface(q, post, GL_UNIFORM,
+                    {{"u_exposure", U_POST_EXPOSURE},
+                     {"u_hdr", TEX_POST_HDR},
+                     {"u_bloom", TEX_POST_BLOOM},
+                     {"u_time", U_POST_TIME}},
                     "post uniforms");
     unsigned sky = linked(gl_program(shader_post_vert, shader_sky_frag));
     ASSERT_TRUE(sky);

@@ -260,9 +260,8 @@ TEST(WhiteFurnace, NoEnergyCreatedAndNormalIncidenceRight)
                 EXPECT_NEAR(centre, 1, 0.01);
             }
         }
-    unsigned textures[] = {
-        env, irradiance, prefiltered, lut, materials.albedo, materials.surface, materials.normal};
-    gl.DeleteTextures(7, textures);
+    unsigned textures[] = {env, irradiance, prefiltered, lut, materials.albedo, materials.normal};
+    gl.DeleteTextures(6, textures);
 }
 
 TEST(Irradiance, ConstantEnvironmentGivesLambertRadianceL)
@@ -302,9 +301,8 @@ TEST(Irradiance, ConstantEnvironmentGivesLambertRadianceL)
     printf("[ irradiance ] scene program, diffuse term at normal incidence: %.4f = %.4f x 0.96 L\n",
            diffuse, diffuse / (0.96f * l.x));
     EXPECT_NEAR(diffuse / (0.96f * l.x), 1, 0.02);
-    unsigned textures[] = {irradiance,      env, lut, materials.albedo, materials.surface,
-                           materials.normal};
-    gl.DeleteTextures(6, textures);
+    unsigned textures[] = {irradiance, env, lut, materials.albedo, materials.normal};
+    gl.DeleteTextures(5, textures);
 
     // Sky of radiance 1 above the horizon: n = +y sees L, n = -y nothing, a horizontal n half.
     unsigned sky = environment_cube(128, upper_half);
@@ -408,6 +406,6 @@ TEST(PointLight, InverseSquareFalloffOnLambert)
     EXPECT_NEAR(value[0] / value[1], 4, 0.04);
     // Lambert part alone would be 0.96 / pi * I / d^2; the rough specular lobe adds to it.
     EXPECT_GT(value[0], 0.96f / 3.14159265f * 3);
-    unsigned textures[] = {materials.albedo, materials.surface, materials.normal};
-    gl.DeleteTextures(3, textures);
+    unsigned textures[] = {materials.albedo, materials.normal};
+    gl.DeleteTextures(2, textures);
 }

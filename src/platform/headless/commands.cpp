@@ -18,8 +18,9 @@ double now_seconds()
 }
 
 // core/intro.h's PrecalcStage, in order.
-const char* const stage_names[] = {"textures",  "meshes",   "animation", "probe", "irradiance",
-                                   "prefilter", "brdf_lut", "scene",     "song"};
+const char* const stage_names[] = {"textures",   "meshes",    "animation", "probe",
+                                   "irradiance", "prefilter", "brdf_lut",  "scene",
+                                   "shadows",    "occlusion", "song"};
 static_assert(sizeof stage_names / sizeof *stage_names == STAGE_COUNT, "a name per stage");
 
 struct StageTimer {

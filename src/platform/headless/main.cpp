@@ -23,6 +23,9 @@ const Command commands[] = {
      "video [--backend egl|osmesa] [--scene NAME] --size WxH --fps N [--from T] [--to T] --out "
      "FILE.mp4"},
     {"audio", command_audio, "audio [--from T] [--to T] --out FILE.wav"},
+    {"check", command_check,
+     "check [--backend egl|osmesa] [--scene NAME] --size WxH [--fps N] [--from T] [--to T] "
+     "[--out DIR]"},
 };
 
 void print_usage(FILE* to)

@@ -47,6 +47,7 @@ int command_info(int argc, char** argv);
 int command_dump(int argc, char** argv);
 int command_video(int argc, char** argv);
 int command_audio(int argc, char** argv);
+int command_check(int argc, char** argv);
 
 // The soundtrack's frames as a 16-bit stereo WAV (audio.cpp); false with `error` set.
 bool write_wav(const std::string& path, const short* pcm, int frames, std::string& error);
