@@ -15,7 +15,7 @@ void main()
     vec2 c = (vec2(id) + 0.5) / vec2(size);
     float nv = c.x, roughness = c.y, alpha = roughness * roughness;
     float k = roughness * roughness * 0.5;
-    vec3 v = vec3(sqrt(1.0 - nv * nv), 0, nv);
+    vec3 v = vec3(sqrt(max(1.0 - nv * nv, 0.0)), 0, nv);
     mat3 frame = mat3(1);
     vec2 sum = vec2(0);
     for (int i = 0; i < u_samples; ++i) {
@@ -25,7 +25,7 @@ void main()
         if (l.z > 0.0) {
             // f (n.l) / pdf with pdf = D (n.h) / (4 v.h): G (v.h) / ((n.h) (n.v)).
             float g = geometry_smith(nv, l.z, k) * max(vh, 0.0) / (h.z * nv);
-            float fc = pow(1.0 - max(vh, 0.0), 5.0);
+            float fc = pow(clamp(1.0 - vh, 0.0, 1.0), 5.0); // (pow of a negative base: NaN)
             sum += vec2(1.0 - fc, fc) * g;
         }
     }

@@ -14,8 +14,9 @@ bool aa_pass_init()
     return aa_program != 0;
 }
 
-void aa_pass(const World&, const FrameInputs&, FrameTargets& targets)
+void aa_pass(const World&, const FrameInputs& frame, FrameTargets& targets)
 {
+    if (frame.passes_off & PASS_OFF_AA) return; // (the post pass wrote the output itself)
     post_output_begin(targets);
     gl.UseProgram(aa_program);
     gl.BindTextureUnit(TEX_AA_SOURCE, targets.ldr.color);

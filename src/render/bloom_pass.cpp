@@ -25,8 +25,9 @@ static void filter(const RenderTarget& target, unsigned source, unsigned detail,
     draw_full_screen_triangle();
 }
 
-void bloom_pass(const World&, const FrameInputs&, FrameTargets& targets)
+void bloom_pass(const World&, const FrameInputs& frame, FrameTargets& targets)
 {
+    if (frame.passes_off & PASS_OFF_BLOOM) return; // (the post pass then mixes in the HDR itself)
     gl.Disable(GL_DEPTH_TEST);
     gl.UseProgram(bloom_program);
     unsigned source = targets.hdr.color;

@@ -34,16 +34,21 @@ void post_output_begin(const FrameTargets& targets)
 void post_pass(const World&, const FrameInputs& frame, FrameTargets& targets)
 {
 #if LOOK_FXAA
-    // Into the AA pass's source, box-sized.
-    gl.BindFramebuffer(GL_FRAMEBUFFER, targets.ldr.framebuffer);
-    gl.Viewport(0, 0, targets.box.width, targets.box.height);
-    gl.Disable(GL_DEPTH_TEST);
-#else
-    post_output_begin(targets);
+    // Into the AA pass's source, box-sized (with the edit mode's AA switch off, out at once).
+    if (!(frame.passes_off & PASS_OFF_AA)) {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, targets.ldr.framebuffer);
+        gl.Viewport(0, 0, targets.box.width, targets.box.height);
+        gl.Disable(GL_DEPTH_TEST);
+    } else
 #endif
+        post_output_begin(targets);
     gl.UseProgram(post_program);
     gl.BindTextureUnit(TEX_POST_HDR, targets.hdr.color);
-    gl.BindTextureUnit(TEX_POST_BLOOM, targets.bloom_up[0].color);
+    // With the edit mode's bloom switch off, the HDR target stands in for the glow: the mix of
+    // the radiance with itself is the radiance (no shader switch needed).
+    gl.BindTextureUnit(TEX_POST_BLOOM, frame.passes_off & PASS_OFF_BLOOM
+                                           ? targets.hdr.color
+                                           : targets.bloom_up[0].color);
     gl.Uniform1f(U_POST_EXPOSURE, frame.exposure);
     gl.Uniform1f(U_POST_TIME, frame.music_time);
     draw_full_screen_triangle();

@@ -164,13 +164,15 @@ void scene_pass(const World& world, const FrameInputs& frame, FrameTargets& targ
     glm::vec4 robot = shadow_robot_bounds(frame.joints);
     int spheres = 0;
 #if LOOK_AO
-    if ((lighting.occlusion = world.occlusion)) {
+    // (the edit mode's switch off: neither the volume nor the spheres darken anything)
+    bool ao = !(frame.passes_off & PASS_OFF_AO);
+    if (ao && (lighting.occlusion = world.occlusion)) {
         lighting.occlusion_min = world.occlusion_min;
         lighting.occlusion_scale = 1.f / (world.occlusion_max - world.occlusion_min);
     }
     // The robot darkens what it stands on and near: spheres for the static drawables.
     for (int i = 0; i < world.drawable_count; ++i)
-        if (world.drawables[i].skinned)
+        if (ao && world.drawables[i].skinned)
             spheres = scene_robot_spheres(frame.joints, lighting.spheres);
 #endif
     glm::vec4 on[LIGHT_MAX];

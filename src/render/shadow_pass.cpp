@@ -83,6 +83,8 @@ void shadow_bake(World& world)
 void shadow_pass(const World& world, const FrameInputs& frame, FrameTargets& targets)
 {
     int count = world.shadow_light_count;
+    // (the edit mode's switch off: no light is shadowed, and no cube is redrawn)
+    if (frame.passes_off & PASS_OFF_SHADOWS) count = 0;
     for (int i = 0; i < LIGHT_MAX; ++i) targets.light_shadow[i] = i < count ? i + 1.f : 0.f;
     bool robot = false;
     for (int i = 0; i < world.drawable_count; ++i) robot |= world.drawables[i].skinned;

@@ -134,6 +134,8 @@ void evaluate(float time, FrameInputs& frame)
     frame.fade = d.fade;
     frame.flash = d.flash;
     frame.hud = d.hud;
+    // The visor glows as the story says (its visor track), not by scene_from_story's default.
+    frame.visor_glow = d.visor;
     // The scan line sweeps down the view once a bar.
     float bar = seconds_per_beat() * BEATS_PER_BAR;
     frame.hud_scan = 1 - (time - bar * int(time / bar)) / bar;

@@ -25,6 +25,12 @@ PROGRAMS = [
     ("brdf_lut", ["brdf_lut.comp"]),
     ("overlay_text", ["overlay.vert", "overlay_text.frag"]),
     ("overlay", ["overlay.vert", "overlay.frag"]),
+    # the look (issue 13): src/render/{shadow,bloom,aa,value_check}_pass.cpp, precompute/occlusion.cpp
+    ("shadow", ["scene.vert", "shadow.frag"]),
+    ("voxel", ["scene.vert", "voxel.frag"]),
+    ("bloom", ["post.vert", "bloom.frag"]),
+    ("fxaa", ["post.vert", "fxaa.frag"]),
+    ("value_check", ["value_check.comp"]),
 ]
 
 

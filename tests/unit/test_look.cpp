@@ -8,9 +8,13 @@
 #include "animation/story.h"
 #include "gl/gl_util.h"
 #include "gl_context.h"
+#include "render/aa_pass.h"
 #include "render/bloom_pass.h"
 #include "render/cube_faces.h"
 #include "render/look.h"
+#include "render/overlay_pass.h"
+#include "render/post_pass.h"
+#include "render/scene_pass.h"
 #include "render/shadow_pass.h"
 #include "render/value_check_pass.h"
 #include "scenes/scene.h"
@@ -385,14 +389,15 @@ TEST(LookEmission, LampsDarkWhileOffAndFlickerAtTheStart)
     EXPECT_EQ(light_level(first, first.on_time + LIGHT_FLICKER + 0.01f), first.intensity);
     EXPECT_EQ(light_level(lights[0], 0), lights[0].intensity); // the room's: on from the start
 
-    // In the frame: the lamp's panel as the robot sees it, dark at 22 s, glowing at 34 s (the
-    // HDR radiance at its centre's pixel).
+    // In the frame: the lamp's panel as the robot sees it, dark at 22 s, and glowing at 26 s,
+    // seen over the robot's shoulder through the doorway (the HDR radiance at its centre's
+    // pixel).
     ASSERT_TRUE(use_scene("intro"));
     const int W = 640, H = 360;
     glm::vec3 panel =
         first.position + glm::vec3(0, 0.2f - 2 * light_fixture_half(first.fixture).y, 0);
     float radiance[2];
-    const float times[2] = {22, 34};
+    const float times[2] = {22, 26};
     for (int k = 0; k < 2; ++k) {
         Image hdr = render(times[k], W, H);
         glm::vec2 px = project_with(inputs_of("intro", times[k]), panel, W, H);
@@ -400,7 +405,7 @@ TEST(LookEmission, LampsDarkWhileOffAndFlickerAtTheStart)
         radiance[k] = hdr.luminance(int(px.x), int(px.y));
     }
     float glow = light_emission(first, first.intensity) * LAMP_DIFFUSER_ALBEDO;
-    printf("[ emission ] first corridor lamp: %.4f at 22 s (off), %.2f at 34 s (its glow %.1f)\n",
+    printf("[ emission ] first corridor lamp: %.4f at 22 s (off), %.2f at 26 s (its glow %.1f)\n",
            radiance[0], radiance[1], glow);
     EXPECT_LT(radiance[0], 0.05f);
     EXPECT_GT(radiance[1], 0.6f * glow); // (the panel's mip mixes in some of its dark rim)
@@ -412,11 +417,16 @@ TEST(LookEmission, VisorGlowsInTheRobotsView)
     for (glm::mat4& j : joints) j = glm::mat4(1);
     EXPECT_FLOAT_EQ(look_visor_glow(rig_eye(), joints), 1);
     EXPECT_FLOAT_EQ(look_visor_glow(rig_eye() + glm::vec3(0, 0, 1.5f), joints), 0);
-    // The intro: on where the story's camera sits in the robot's eyes (22 s), off in the
-    // orbit (2 s).
+    // The intro takes the story's visor track: full in the robot's view (22 s), dimmer while
+    // the camera circles (2 s), the same value as the story's at each instant.
     ASSERT_TRUE(use_scene("intro"));
     EXPECT_GT(inputs_of("intro", 22).visor_glow, 0.99f);
-    EXPECT_EQ(inputs_of("intro", 2).visor_glow, 0.f);
+    EXPECT_LT(inputs_of("intro", 2).visor_glow, 0.5f);
+    for (float t : {0.f, 2.f, 14.f, 22.f, 46.f, 79.f}) {
+        StoryFrame story;
+        story_evaluate(t, story);
+        EXPECT_EQ(inputs_of("intro", t).visor_glow, story.direction.visor) << t;
+    }
 }
 
 TEST(LookBloom, AddsNoEnergy)
@@ -480,6 +490,97 @@ TEST(LookExposure, KeysAndTheBeatsNearMidGrey)
         bool dark = !strcmp(beats[b].name, "robot_view_dark");
         EXPECT_GT(average * exposure, 0.18 / (dark ? 5 : 3)) << beats[b].name;
         EXPECT_LT(average * exposure, 0.18 * 3) << beats[b].name;
+    }
+}
+
+// The look's passes run by hand, as intro::frame runs them, with `passes_off` set (the edit
+// mode's switches; intro::frame leaves them 0): the HDR target and the displayed bytes.
+struct SwitchedFrame {
+    Image hdr;
+    std::vector<unsigned char> display;
+};
+SwitchedFrame render_switched(const char* scene, float time, unsigned passes_off, int width,
+                              int height)
+{
+    static FrameTargets targets; // (kept: the targets are allocated once for the size)
+    FrameInputs frame = inputs_of(scene, time);
+    frame.passes_off = passes_off;
+    frame.music_time = time; // (as intro::frame sets it: the grain's seed)
+    RenderTarget out = gl_render_target(GL_RGBA8, width, height, false);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, out.framebuffer);
+    Viewport all = {0, 0, width, height};
+    frame_targets_prepare(targets, all);
+    const World& world = intro::the_world();
+    shadow_pass(world, frame, targets);
+    scene_pass(world, frame, targets);
+    bloom_pass(world, frame, targets);
+    post_pass(world, frame, targets);
+    aa_pass(world, frame, targets);
+    overlay_pass(world, frame, targets);
+    SwitchedFrame r;
+    r.display.resize(size_t(width) * height * 4);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, out.framebuffer);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, r.display.data());
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_render_target_free(out);
+    r.hdr = read_texture(targets.hdr.color, targets.hdr.width, targets.hdr.height);
+    return r;
+}
+
+// Pixels whose displayed colour differs by more than `by` in some channel.
+int pixels_differing(const SwitchedFrame& a, const SwitchedFrame& b, int by)
+{
+    int n = 0;
+    for (size_t i = 0; i < a.display.size(); i += 4)
+        n += abs(a.display[i] - b.display[i]) > by ||
+             abs(a.display[i + 1] - b.display[i + 1]) > by ||
+             abs(a.display[i + 2] - b.display[i + 2]) > by;
+    return n;
+}
+
+TEST(LookSwitches, EachPassOffBitTakesItsEffectOutAndNothingElse)
+{
+    // 46 s: the robot walks the lit corridor (its shadows, its feet's contact darkening, the
+    // lamps' glow, edges everywhere).
+    ASSERT_TRUE(use_scene("intro"));
+    const int W = 640, H = 360;
+    const float T = 46;
+    SwitchedFrame all = render_switched("intro", T, 0, W, H);
+    // (the same frame as intro::frame draws: the passes by hand are the pass list)
+    std::vector<unsigned char> reference;
+    render(T, W, H, &reference);
+    int same = 0;
+    for (size_t i = 0; i < reference.size(); ++i) same += reference[i] == all.display[i];
+    EXPECT_EQ(same, int(reference.size()));
+    // Shadows and occlusion only ever take light away: with either off, no HDR pixel is darker
+    // (a float16's rounding aside) and the frame holds more light.
+    for (unsigned bit : {unsigned(PASS_OFF_SHADOWS), unsigned(PASS_OFF_AO)}) {
+        SwitchedFrame off = render_switched("intro", T, bit, W, H);
+        int darker = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                darker += off.hdr.luminance(x, y) < all.hdr.luminance(x, y) * 0.999f - 1e-4f;
+        double gain = off.hdr.energy() / all.hdr.energy() - 1;
+        printf("[ switches ] bit %u off: %+.2f %% radiance, %d pixels darker\n", bit, 100 * gain,
+               darker);
+        EXPECT_EQ(darker, 0) << bit;
+        EXPECT_GT(gain, 0.005) << bit;
+    }
+    // Bloom and AA work after the scene: the HDR target stays as it was, the display changes.
+    for (unsigned bit : {unsigned(PASS_OFF_BLOOM), unsigned(PASS_OFF_AA)}) {
+        SwitchedFrame off = render_switched("intro", T, bit, W, H);
+        int hdr_same = 0;
+        for (size_t i = 0; i < all.hdr.rgba.size(); ++i)
+            hdr_same += all.hdr.rgba[i] == off.hdr.rgba[i];
+        EXPECT_EQ(hdr_same, int(all.hdr.rgba.size())) << bit;
+        int changed = pixels_differing(all, off, 2);
+        printf("[ switches ] bit %u off: %d of %d pixels change by more than 2\n", bit, changed,
+               W * H);
+        EXPECT_GT(changed, W * H / 200) << bit;
+        // AA blends where the luma steps only, not the whole picture (at 46 s the tread
+        // plate's bumps and the grain on them make that about a quarter of the frame).
+        if (bit == PASS_OFF_AA) EXPECT_LT(changed, W * H / 2);
     }
 }
 
