@@ -116,7 +116,10 @@ def shows_the_scene_and_escape_quits(env, build, exe, out):
     expect_exit(proc, 0, 3, "Escape")
 
     info = json.loads(subprocess.run([runner, "info"], stdout=subprocess.PIPE, check=True, text=True).stdout)
-    times = [0.5 * i for i in range(int(2 * min(HEADLESS_SPAN, info["duration"])) + 1)]
+    # (every 0.25 s through the fade in from black, where the mean colour moves fastest: with the
+    # look's brighter room, 0.5 s apart two neighbours there differ by more than 2 MEAN_BOUND)
+    span = min(HEADLESS_SPAN, info["duration"])
+    times = [0.25 * i for i in range(16)] + [0.5 * i for i in range(8, int(2 * span) + 1)]
     cmd = [runner, "render", "--size", f"{w}x{h}", "--out", out]
     for t in times:
         cmd += ["--time", f"{t:.3f}"]
