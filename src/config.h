@@ -95,7 +95,7 @@
 // switch is 1 (on) or 0 (off); its cost: the packer's compressed code + data + import names of
 // the compo exe with the switch as here against flipped (measured 2026-12-15 before the rebase
 // onto the direction and the music; the switches' code has not changed since). In all, on
-// today's main: a packed stream of 31,439 bytes against main's 26,994 (+4,445; intro.exe 34,816
+// today's main: a packed stream of 31,233 bytes against main's 26,814 (+4,419; intro.exe 34,816
 // against 30,208 bytes); the part no switch removes (emission, exposure, the flicker, the slices
 // lit by the lights in reach, specular AA) was 2,185 bytes of it then.
 // Cube shadow maps for the point lights (src/render/shadow_pass.cpp): +894 bytes.
