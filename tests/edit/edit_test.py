@@ -157,6 +157,9 @@ def shader(build):
     folder = tempfile.mkdtemp()
     copy = os.path.join(folder, "shaders")
     shutil.copytree(os.path.join(ROOT, "shaders"), copy)
+    # (the look's shaders include ../src/config.h for its switches: the copy keeps that path)
+    os.makedirs(os.path.join(folder, "src"))
+    shutil.copy(os.path.join(ROOT, "src", "config.h"), os.path.join(folder, "src", "config.h"))
     post = os.path.join(copy, "post.frag")
     with open(post) as f:
         original = f.read()
