@@ -511,6 +511,12 @@ def glslmin_cases(build, seed, count):
         if name.endswith(STAGES + (".glsl",)):
             with open(os.path.join(shader_dir, name), "rb") as f:
                 sources[name] = f.read()
+    # The look's shaders include the switches from "../src/config.h". A case's folder is flat,
+    # so the harness puts config.h beside the shaders and points those includes at it.
+    with open(os.path.join(SOURCE, "src", "config.h"), "rb") as f:
+        sources["config.h"] = f.read()
+    for name in list(sources):
+        sources[name] = sources[name].replace(b'"../src/config.h"', b'"config.h"')
     stages = [n for n in sources if n.endswith(STAGES)]
     located = r"(?P<file>[^:]+):(?P<line>[1-9]\d*):(?P<col>[1-9]\d*): \S.*$"
 
@@ -556,6 +562,10 @@ def glslmin_cases(build, seed, count):
         files.update(extra or {})
         return files
 
+    def up(text):
+        """The stage moved one folder down: its includes one folder up."""
+        return text.replace(b'"layout.glsl"', b'"../layout.glsl"').replace(b'"config.h"', b'"../config.h"')
+
     frag = "post.frag"
     table = [
         Case("non-UTF-8 byte in a stage", [tool, "bad.frag"], files_with({"bad.frag": sources[frag][:40] + b"\xff\xfe" + sources[frag][40:]}),
@@ -587,8 +597,7 @@ def glslmin_cases(build, seed, count):
              files_with({"\u00fcber.frag": sources[frag]}), ["s.h"], message=r"(glslmin: |.*:\d+:\d+: ).*$",
              validate=valid_header("s.h"), refusal=(1, 2), usage_block=True),
         Case("header: two files of one name in two folders", [tool, "--format", "header", "-o", "s.h", "a/x.frag", "b/x.frag"],
-             files_with({"a/x.frag": sources[frag].replace(b'"layout.glsl"', b'"../layout.glsl"'),
-                         "b/x.frag": sources[frag].replace(b'"layout.glsl"', b'"../layout.glsl"')}),
+             files_with({"a/x.frag": up(sources[frag]), "b/x.frag": up(sources[frag])}),
              ["s.h"], message=r"(glslmin: |.*:\d+:\d+: ).*$", validate=valid_header("s.h"), refusal=(1, 2),
              usage_block=True),
         Case("a new -o gets the umask's mode", [tool, "-o", "out.frag", frag], files_with(), ["out.frag"],
