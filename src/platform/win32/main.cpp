@@ -205,6 +205,19 @@ static const char* parse_number(const char* s, float* out)
     return s;
 }
 
+// A file name after blanks, quoted or ending at the next blank, into `path` (MAX_PATH chars);
+// returns its length (0: none). /capture's and /wav's argument.
+static int parse_path(const char* args, char* path)
+{
+    while (*args == ' ') ++args;
+    int n = 0;
+    bool quoted = *args == '"';
+    for (args += quoted; *args && (quoted ? *args != '"' : *args != ' ') && n < MAX_PATH - 1;)
+        path[n++] = *args++;
+    path[n] = 0;
+    return n;
+}
+
 static void capture(const char* args)
 {
     float time, w, h;
@@ -214,13 +227,8 @@ static void capture(const char* args)
     args = parse_number(args, &w);
     if (*args++ != 'x') fail("usage: intro-test.exe /capture T WxH FILE.bmp");
     args = parse_number(args, &h);
-    while (*args == ' ') ++args;
     char path[MAX_PATH];
-    int n = 0;
-    bool quoted = *args == '"';
-    for (args += quoted; *args && (quoted ? *args != '"' : *args != ' ') && n < MAX_PATH - 1;)
-        path[n++] = *args++;
-    path[n] = 0;
+    int n = parse_path(args, path);
     int width = (int)w, height = (int)h;
     if (!n || width <= 0 || height <= 0 || width > 8192 || height > 8192)
         fail("usage: intro-test.exe /capture T WxH FILE.bmp");
@@ -293,7 +301,11 @@ extern "C" void __stdcall entry()
             while (*s && *s != ' ') ++s;
             capture(s);
         }
-        if (s[1] == 'w' && s[2] == 'a') sound_write_wav(s + 4); // /wav FILE.wav
+        if (s[1] == 'w' && s[2] == 'a') { // /wav FILE.wav
+            char path[MAX_PATH];
+            if (!parse_path(s + 4, path)) fail("usage: intro-test.exe /wav FILE.wav");
+            sound_write_wav(path);
+        }
 #endif
     }
 

@@ -112,19 +112,8 @@ static void put32(unsigned char* p, DWORD v)
     for (int i = 0; i < 4; ++i) p[i] = (unsigned char)(v >> (8 * i));
 }
 
-void sound_write_wav(const char* args)
+void sound_write_wav(const char* path)
 {
-    while (*args == ' ') ++args;
-    char path[MAX_PATH];
-    int n = 0;
-    bool quoted = *args == '"';
-    for (args += quoted; *args && (quoted ? *args != '"' : *args != ' ') && n < MAX_PATH - 1;)
-        path[n++] = *args++;
-    path[n] = 0;
-    if (!n) {
-        MessageBoxA(0, "usage: intro-test.exe /wav FILE.wav", "intro", MB_OK | MB_ICONERROR);
-        ExitProcess(1);
-    }
     double start = seconds();
     soundtrack_start(0);
     soundtrack_wait(-1);

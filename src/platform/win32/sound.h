@@ -13,8 +13,8 @@ float sound_seconds(float wall);
 void sound_stop();
 
 #if INTRO_CAPTURE
-// `/wav FILE.wav` (args: what follows "/wav"): renders the song as the exe does, writes it as a
+// `/wav FILE.wav` (path: the file name after "/wav"): renders the song as the exe does, writes it as a
 // 16-bit stereo WAV, prints the render time on stdout and exits (code 0, or 1 when the file
 // cannot be written).
-[[noreturn]] void sound_write_wav(const char* args);
+[[noreturn]] void sound_write_wav(const char* path);
 #endif
