@@ -255,3 +255,104 @@ TEST(PackStage1, RoundTrip)
         c1 = c0 & 255;
     }
 }
+
+namespace {
+
+// a model over a zeroed arena, in a part with the default config of code or data
+struct ModelFixture {
+    static constexpr uint32_t TB = 16;
+    pk::Mem mem{pk::mem_size(TB, 4096)};
+    PkModel m{};
+    explicit ModelFixture(bool code)
+    {
+        pk_init(&m, mem.p.get() + PK_MODEL_RESERVE, TB);
+        PkCfg c = pk::default_cfg(code);
+        pk_part(&m, &c, 0);
+    }
+    // feed byte c through predict/update, as the coder does
+    void feed(uint8_t c)
+    {
+        for (int j = 7; j >= 0; j--) {
+            pk_predict(&m);
+            pk_update(&m, c >> j & 1);
+        }
+    }
+};
+
+} // namespace
+
+// a slot whose check is another context's starts over: p = 1/2, n = 0, no bits seen
+TEST(PackModel, SlotOfAnotherContextStartsOver)
+{
+    ModelFixture f(false);
+    uint32_t n = f.m.cfg.n;
+    pk_predict(&f.m);
+    uint32_t j = f.m.idx[0], ck = f.m.chk[0];
+    ASSERT_EQ(f.m.ht[j], ck << 9); // never seen: what a reset gives
+    // a confident, well-known slot with the right check is used as it is
+    uint32_t known = (0xF000u ^ 0x8000u) << 16 | ck << 9 | 1u << 8 | 1u << 7 | 20;
+    f.m.ht[j] = known;
+    pk_predict(&f.m);
+    EXPECT_EQ(f.m.ht[j], known);
+    EXPECT_GT(f.m.x[0], 600);           // stretch of p = 0.94
+    EXPECT_EQ(f.m.x[n + 2], 1);         // newness: 256 >> 8
+    EXPECT_EQ(f.m.x[2 * n + 2], 256);   // the last bit seen was 1
+    EXPECT_EQ(f.m.x[3 * n + 2], 128);   // and the one before
+    // the same slot with another check: it is someone else's
+    f.m.ht[j] = known ^ 1u << 9;
+    pk_predict(&f.m);
+    EXPECT_EQ(f.m.ht[j], ck << 9);
+    EXPECT_EQ(f.m.x[n + 2], 256);
+    EXPECT_EQ(f.m.x[2 * n + 2], 0);
+    EXPECT_EQ(f.m.x[3 * n + 2], 0);
+    EXPECT_LT(std::abs(f.m.x[0]), 8);   // p = 1/2
+}
+
+// the last two bits seen in a context are kept in its slot, newest in bit 8
+TEST(PackModel, SlotKeepsTheLastTwoBits)
+{
+    ModelFixture f(false);
+    uint32_t n = f.m.cfg.n;
+    int y[3] = {1, 0, 1};
+    for (int k = 0; k < 3; k++) {
+        // the same context every time: the first bit of a byte after the same bytes
+        f.m.c0 = 1;
+        f.m.bits = 0;
+        pk_predict(&f.m);
+        uint32_t s = f.m.ht[f.m.idx[0]];
+        if (k >= 1) EXPECT_EQ(f.m.x[2 * n + 2], y[k - 1] ? 256 : -256) << k;
+        if (k >= 2) EXPECT_EQ(f.m.x[3 * n + 2], y[k - 2] ? 128 : -128) << k;
+        EXPECT_EQ(PK_SLOT_N(s), (uint32_t)k);
+        pk_update(&f.m, y[k]);
+        s = f.m.ht[f.m.idx[0]];
+        EXPECT_EQ(s >> 8 & 1, (uint32_t)y[k]);
+        if (k >= 1) EXPECT_EQ(s >> 7 & 1, (uint32_t)y[k - 1]);
+    }
+}
+
+// PK_F_X86OPS: in an immediate, structural value 3 is the byte last seen in the same field
+// of the same opcode; in a part without it, the column
+TEST(PackModel, OperandHistory)
+{
+    for (bool code : {true, false}) {
+        SCOPED_TRACE(code ? "code" : "data");
+        ModelFixture f(code);
+        ASSERT_EQ(f.m.cfg.flags & PK_F_X86OPS, code ? PK_F_X86OPS : 0);
+        const uint8_t mov1[] = {0xB8, 0x11, 0x22, 0x33, 0x44}; // mov eax, 0x44332211
+        const uint8_t mov2[] = {0xB8, 0x55};
+        for (uint8_t c : mov1) f.feed(c);
+        f.feed(0x90); // nop
+        for (uint8_t c : mov2) f.feed(c);
+        // the next byte is the second byte of mov2's immediate (kind 5): mov1 had 0x22 there
+        ASSERT_EQ(f.m.xk, 5);
+        if (code)
+            EXPECT_EQ(f.m.xv[3], 0x22u | 0x100 | 5u << 9);
+        else
+            EXPECT_EQ(f.m.xv[3], f.m.pos & 3);
+        f.feed(0x66);
+        f.feed(0x77);
+        f.feed(0x88);
+        EXPECT_EQ(f.m.xk, 0); // an opcode is next: no operand history
+        if (code) EXPECT_EQ(f.m.xv[3], 0u);
+    }
+}

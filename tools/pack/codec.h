@@ -32,6 +32,7 @@ inline std::vector<uint8_t> cfg_bytes(const PkCfg& c)
     v.push_back(c.mix[0]);
     v.push_back(c.mix[1]);
     v.push_back(c.mml);
+    v.push_back(c.flags);
     return v;
 }
 
@@ -63,23 +64,20 @@ inline PkCfg default_cfg(bool code)
     memset(&c, 0, sizeof c);
     // { mask, sel }: sel bits are pk_byte_ctx's structural values (0 x86 state, 1 previous
     // opcode, 2 ModRM, 3 column, 4 word, 5 opcode before, 6 field and bytes left, 7 opcode)
-    static const uint8_t CODE_MODELS[][2] = {{0x00, 0x01}, {0x04, 0x01}, {0xA0, 0x01},
-                                             {0x00, 0x40}, {0x01, 0x50}, {0x02, 0x03},
-                                             {0x00, 0x44}, {0x01, 0xC0}, {0x0C, 0x21}};
-    static const uint8_t DATA_MODELS[][2] = {{0x00, 0x00}, {0x01, 0x00}, {0x03, 0x00}, {0x02, 0x00},
-                                             {0x05, 0x00}, {0x07, 0x00}, {0xAA, 0x00}, {0x88, 0x00},
-                                             {0x00, 0x10}, {0x01, 0x08}};
+    static const uint8_t CODE_MODELS[][2] = {{0x00, 0x41}, {0x04, 0x4D}, {0xA0, 0x27}, {0x00, 0x40}, {0x01, 0x40}, {0x02, 0x03}, {0x00, 0x44}, {0x01, 0x41}, {0x0C, 0x61}, {0x00, 0x48}, {0x03, 0x00}, {0x00, 0x0B}, {0x00, 0x3E}};
+    static const uint8_t DATA_MODELS[][2] = {{0x00, 0x08}, {0x01, 0x00}, {0x03, 0x00}, {0x02, 0x00}, {0x05, 0x10}, {0x07, 0x01}, {0xAA, 0x00}, {0x88, 0x00}, {0x00, 0x10}, {0x01, 0x18}, {0x06, 0x00}, {0x09, 0x00}, {0xCC, 0x00}, {0x70, 0x00}};
     const uint8_t(*m)[2] = code ? CODE_MODELS : DATA_MODELS;
     c.n = code ? sizeof CODE_MODELS / 2 : sizeof DATA_MODELS / 2;
     for (int i = 0; i < c.n; i++) {
         c.mask[i] = m[i][0];
         c.sel[i] = m[i][1];
     }
-    c.limit = code ? 14 : 10;
-    c.lr = 31;
+    c.limit = code ? 127 : 30;
+    c.lr = code ? 20 : 31;
+    c.flags = code ? PK_F_X86OPS : 0;
     c.mix[0] = code ? 5 : 2;
     c.mix[1] = code ? 2 : 1;
-    c.mml = 5;
+    c.mml = code ? 6 : 5;
     return c;
 }
 
@@ -243,7 +241,7 @@ inline PkCfg search(const uint8_t* data, uint32_t start, uint32_t len, PkCfg bes
         for (int round = 0; improved && round < 3; round++) {
             improved = false;
             // parameters
-            static const uint8_t LIMITS[] = {6, 10, 14, 20, 30, 45, 70, 127, 255};
+            static const uint8_t LIMITS[] = {6, 10, 14, 20, 30, 45, 70, 100, 127}; // n has 7 bits
             static const uint8_t RATES[] = {3, 5, 8, 11, 14, 18, 24, 31, 40, 48};
             static const uint8_t MIX_SELECTORS[] = {0, 1, 2, 3, 4, 5};
             static const uint8_t MATCH_LENGTHS[] = {0, 4, 5, 6, 8, 12, 16};

@@ -27,7 +27,7 @@
  *     unless PK_DECODER_ONLY).
  *   - the stage-1 model that unpacks the stage-2 stub (stage1.asm).
  *
- * The config of a part is 6 + 2n bytes (see pk_cfg_parse).
+ * The config of a part is 7 + 2n bytes (see pk_cfg_parse).
  */
 #ifndef PK_MODEL_H
 #define PK_MODEL_H
@@ -43,7 +43,7 @@ extern "C" {
 #endif
 
 #define PK_MAXM    16                /* context models per part */
-#define PK_NIN     (2 * PK_MAXM + 2) /* prediction and newness per model, match, bias */
+#define PK_NIN     (4 * PK_MAXM + 2) /* per model: prediction, newness, last two bits; match, bias */
 #define PK_MIXSETS 256
 #define PK_MTBITS  18 /* match-model hash table: 2^18 positions */
 
@@ -55,9 +55,14 @@ typedef struct {
     uint8_t lr;            /* mixer learning rate, 1..48 */
     uint8_t mix[2];        /* mixer context selectors; mix[1]==0xFF: one mixer */
     uint8_t mml;           /* match min length (0: no match model) */
+    uint8_t flags;         /* PK_F_X86OPS: structural value 3 is the operand history */
 } PkCfg;
 
-/* Serialized: n, { mask, sel }[n], limit, lr, mix0, mix1, mml. Returns bytes used. */
+/* the part is x86 code: structural value 3 is the last byte seen in the same operand field
+ * (opcode, ModRM, field, bytes left) instead of the column */
+#define PK_F_X86OPS 1
+
+/* Serialized: n, { mask, sel }[n], limit, lr, mix0, mix1, mml, flags. Returns bytes used. */
 PK_API int pk_cfg_parse(PkCfg* c, const uint8_t* p)
 {
     int i, n = p[0];
@@ -72,7 +77,8 @@ PK_API int pk_cfg_parse(PkCfg* c, const uint8_t* p)
     c->mix[0] = p[2];
     c->mix[1] = p[3];
     c->mml = p[4];
-    return 2 * n + 6;
+    c->flags = p[5];
+    return 2 * n + 7;
 }
 
 /* ---------------------------------------------------------------- x86 filter */
@@ -121,11 +127,15 @@ PK_API void pk_x86(uint8_t* b, uint32_t n, uint32_t rva, uint32_t image_size, in
 
 typedef struct {
     /* (stage2.asm keeps its own layout of this state) */
-    uint32_t* ht; /* 2^tbits counters: p ^ 2^21 (22 bits) << 10 | n (10 bits) */
+    uint32_t* ht; /* 2^tbits slots, see PK_SLOT_* */
     uint32_t* mt; /* match table */
     int32_t* w;   /* 2 mixers * PK_MIXSETS * PK_NIN */
     int16_t* st;  /* stretch, 4096 */
-    uint16_t* apm; /* final APM: 256 partial bytes x 33 knots (16-bit probabilities) */
+    uint16_t* apm; /* final APMs: 256 rows by c0, then 65536 by c0 and the opcode's low byte;
+                      33 knots each (16-bit probabilities) */
+    int32_t* fw;   /* final mixer: 256 sets (by c0) x 4 weights (two mixers, bias, unused) */
+    int32_t fx[4]; /* final mixer's inputs: the two mixers' outputs (stretch) and the bias */
+    uint8_t* opb;  /* operand history: 65536 bytes */
     uint8_t* buf; /* history; buf[-8..-1] must be readable zeros */
     uint32_t tbits;
     uint32_t salt;
@@ -142,9 +152,12 @@ typedef struct {
     int32_t dot[2], pm[2]; /* mixer outputs (stretch / prob) */
     uint32_t wset[2];
     uint32_t mptr, mlen, mbit, midx; /* match model */
-    uint32_t aidx;                   /* the APM knot the last prediction updates */
+    uint32_t aidx, aidx2;            /* the APM knots the last prediction updates */
+    uint32_t fset;                   /* final mixer: weight set */
+    int32_t fp;                      /* final mixer: probability (squash of its output) */
+    uint32_t okey;                   /* operand history: the next byte's entry */
     PkCfg cfg;
-    uint32_t h[PK_MAXM], idx[PK_MAXM];
+    uint32_t h[PK_MAXM], idx[PK_MAXM], chk[PK_MAXM];
     int32_t x[PK_NIN];
     uint16_t msm[64]; /* match state map */
     uint16_t rt[256]; /* 65536/(n+1.5) */
@@ -155,9 +168,23 @@ typedef struct {
 
 /* memory needed by pk_init for a history of nbuf bytes (bytes, 16-aligned parts) */
 #define PK_MEM_HT(tb) ((uint32_t)4 << (tb))
-#define PK_APM_BYTES (256 * 33 * 2)
+#define PK_APM_ROWS (256 + 65536)
+#define PK_APM_BYTES (PK_APM_ROWS * 33 * 2)
+#define PK_FW_BYTES (256 * 4 * 4)
+#define PK_OPB_BYTES 65536
 #define PK_MEM_FIXED                                                                           \
-    ((uint32_t)(4 << PK_MTBITS) + 2 * PK_MIXSETS * PK_NIN * 4 + 4096 * 2 + PK_APM_BYTES + 16)
+    ((uint32_t)(4 << PK_MTBITS) + 2 * PK_MIXSETS * PK_NIN * 4 + 4096 * 2 + PK_APM_BYTES +     \
+     PK_FW_BYTES + PK_OPB_BYTES + 16)
+
+/* A slot of the counter table (32 bits):
+ *   31..16 p ^ 0x8000: the probability of a 1 in 16 bits (zero memory: 1/2)
+ *   15..9  check: 7 bits of another hash of the context; a slot whose check differs is
+ *          someone else's and starts over (a 4-bit check already gave -110 bytes on the
+ *          intro against none: a collision no longer looks like a well-known context)
+ *   8      the last bit seen in the context, 7 the one before it
+ *   6..0   n, the number of updates (up to the part's limit, at most 127) */
+#define PK_SLOT_CHECK(s) ((s) >> 9 & 127)
+#define PK_SLOT_N(s) ((s) & 127)
 
 PK_API int pk_squash(int d)
 {
@@ -189,6 +216,10 @@ PK_API void pk_init(PkModel* m, uint8_t* mem, uint32_t tbits)
     mem += 4096 * 2;
     m->apm = (uint16_t*)mem;
     mem += PK_APM_BYTES;
+    m->fw = (int32_t*)mem;
+    mem += PK_FW_BYTES;
+    m->opb = mem;
+    mem += PK_OPB_BYTES;
     m->buf = mem + 8;
     for (i = -2047; i <= 2047; i++) {
         int v = pk_squash(i);
@@ -199,13 +230,14 @@ PK_API void pk_init(PkModel* m, uint8_t* mem, uint32_t tbits)
     for (i = 0; i < 256; i++) m->rt[i] = (uint16_t)(131072 / (2 * i + 3));
     for (i = 0; i < 64; i++) m->msm[i] = 32768;
     /* every APM row starts as the identity: knot j = squash((j - 16) * 128) in 16 bits */
-    for (i = 0; i < 256 * 33; i++) m->apm[i] = (uint16_t)(pk_squash((i % 33 - 16) * 128) * 16);
+    for (i = 0; i < PK_APM_ROWS * 33; i++) m->apm[i] = (uint16_t)(pk_squash((i % 33 - 16) * 128) * 16);
     m->pos = 0;
     m->c1 = 0;
     m->mlen = 0;
     m->mptr = 0;
     m->xs = m->xk = m->xop = m->xrem = m->ximm = m->xo16 = m->xmod = 0;
     m->xprev = m->xprev2 = m->xmodrm = m->word = 0;
+    m->okey = 0;
 }
 
 /* The hash of a context: bit k < 8 of mask16 takes the byte at distance k + 1, bit k >= 8
@@ -222,7 +254,9 @@ static uint32_t pk_ctxhash(const uint8_t* b, const uint32_t* xv, uint32_t mask16
 /* The structural values a context may include (sel bit k: xv[k]):
  *   0 x86 state: field kind, bytes left (<= 7), opcode (0x1xx after 0F)
  *   1 the previous instruction's opcode      5 the one before it
- *   2 this instruction's ModRM | 0x100, or 0  3 the column: position & 3
+ *   2 this instruction's ModRM | 0x100, or 0  3 the column: position & 3, or with
+ *                                                PK_F_X86OPS in a displacement or immediate
+ *                                                the operand history | 0x100 | kind << 9
  *   4 the word hash (text)                    6 field kind and bytes left alone
  *   7 the opcode alone */
 static void pk_byte_ctx(PkModel* m)
@@ -232,7 +266,11 @@ static void pk_byte_ctx(PkModel* m)
     m->xv[0] = m->xs;
     m->xv[1] = m->xprev;
     m->xv[2] = m->xmodrm;
-    m->xv[3] = m->pos & 3;
+    /* operand history: which entry of opb this byte's field has (pk_update stores the byte there) */
+    m->okey = ((m->xs * 0x9E3779B1u) ^ (m->xmodrm * 0x85EBCA6Bu)) >> 16;
+    m->xv[3] = !(m->cfg.flags & PK_F_X86OPS) ? m->pos & 3
+               : m->xk >= 4                   ? (uint32_t)m->opb[m->okey] | 0x100 | (uint32_t)m->xk << 9
+                                              : 0;
     m->xv[4] = m->word;
     m->xv[5] = m->xprev2;
     m->xv[6] = m->xs >> 9;
@@ -347,9 +385,11 @@ PK_API void pk_part(PkModel* m, const PkCfg* c, uint32_t part)
     int32_t i;
     m->cfg = *c;
     m->salt = part * 0x51ED27u + 0x1234567u;
-    m->nin = 2 * c->n + 2;
-    /* predictions, match and bias start at 22000 (~0.34), the newness inputs at 0 */
+    m->nin = 4 * c->n + 2;
+    /* predictions, match and bias start at 22000 (~0.34), the other inputs at 0 */
     for (i = 0; i < 2 * PK_MIXSETS * PK_NIN; i++) m->w[i] = i % PK_NIN < c->n + 2 ? 22000 : 0;
+    /* the final mixer starts as the average of the two */
+    for (i = 0; i < 256 * 4; i++) m->fw[i] = (i & 3) < 2 ? 32768 : 0;
     m->c0 = 1;
     m->bits = 0;
     m->mlen = 0;
@@ -368,18 +408,48 @@ static uint32_t pk_mixctx(PkModel* m, int sel)
     }
 }
 
+/* A mixer's output: sum((x w) >> 8) >> 8 clamped to +-2047 (|x| < 2^11, |w| < 2^20: 32-bit
+ * products, a sum of < 2^7 terms of < 2^23) */
+static int32_t pk_dot(const int32_t* x, const int32_t* w, uint32_t n)
+{
+    int32_t s = 0;
+    uint32_t i;
+    for (i = 0; i < n; i++) s += (x[i] * w[i]) >> 8;
+    s >>= 8;
+    return s > 2047 ? 2047 : s < -2047 ? -2047 : s;
+}
+
+/* w += (x err) >> 14, clamped to +-(2^20 - 1) */
+static void pk_train(const int32_t* x, int32_t* w, uint32_t n, int32_t err)
+{
+    uint32_t i;
+    for (i = 0; i < n; i++) {
+        int32_t v = w[i] + ((x[i] * err) >> 14);
+        w[i] = v > 0xFFFFF ? 0xFFFFF : v < -0xFFFFF ? -0xFFFFF : v;
+    }
+}
+
 /* probability (12 bit, 1..4095) that the next bit is 1 */
 PK_API int pk_predict(PkModel* m)
 {
     uint32_t i, n = m->cfg.n, c;
     int32_t *x = m->x, k, nm = m->cfg.mix[1] == 0xFF ? 1 : 2, p;
     for (i = 0; i < n; i++) {
-        uint32_t j = ((m->h[i] + m->c0) * 0x9E3779B1u) >> (32 - m->tbits);
+        uint32_t hc = m->h[i] + m->c0, j = (hc * 0x9E3779B1u) >> (32 - m->tbits), s;
+        uint32_t ck = (hc * 0x85EBCA6Bu) >> 25;
         m->idx[i] = j;
-        x[i] = m->st[((m->ht[j] >> 20) ^ 2048)];
+        m->chk[i] = ck;
+        s = m->ht[j];
+        if (PK_SLOT_CHECK(s) != ck) s = ck << 9; /* another context's slot: start over */
+        m->ht[j] = s;
+        x[i] = m->st[((s >> 16) ^ 0x8000) >> 4];
         /* newness: 256 for a context never seen, halving with each sighting */
-        c = m->ht[j] & 1023;
+        c = PK_SLOT_N(s);
         x[n + 2 + i] = 256 >> (c > 8 ? 8 : c);
+        /* the last two bits seen in this context, +-256 and +-128 (0 while unknown): what
+         * the slowly adapting p misses when a context changes its mind (-371 and -53 bytes) */
+        x[2 * n + 2 + i] = c ? (s & 256 ? 256 : -256) : 0;
+        x[3 * n + 2 + i] = c >= 2 ? (s & 128 ? 128 : -128) : 0;
     }
     /* match model */
     x[n] = 0;
@@ -396,30 +466,37 @@ PK_API int pk_predict(PkModel* m)
     }
     x[n + 1] = 256;
     for (k = 0; k < nm; k++) {
-        int32_t s = 0;
-        int32_t* w;
         m->wset[k] = (k * PK_MIXSETS + pk_mixctx(m, m->cfg.mix[k])) * PK_NIN;
-        w = m->w + m->wset[k];
-        /* |x| < 2^11, |w| < 2^20: 32-bit products, sum of < 2^6 terms of < 2^23 */
-        for (i = 0; i < (uint32_t)m->nin; i++) s += (x[i] * w[i]) >> 8;
-        s >>= 8;
-        if (s > 2047) s = 2047;
-        if (s < -2047) s = -2047;
-        m->dot[k] = (int32_t)s;
-        m->pm[k] = pk_squash((int32_t)s);
+        m->dot[k] = pk_dot(x, m->w + m->wset[k], (uint32_t)m->nin);
+        m->pm[k] = pk_squash(m->dot[k]);
     }
-    k = nm == 2 ? (m->dot[0] + m->dot[1]) >> 1 : m->dot[0];
+    k = m->dot[0];
+    if (nm == 2) {
+        /* a final mixer of the two and a bias, weights by the partial byte (issue 17: -48
+         * bytes on the intro against their average) */
+        m->fx[0] = m->dot[0];
+        m->fx[1] = m->dot[1];
+        m->fx[2] = 256;
+        m->fset = m->c0 * 4;
+        k = pk_dot(m->fx, m->fw + m->fset, 3);
+    }
     p = pk_squash(k);
-    /* Final APM on the partial byte (order 0): the mixed stretch k + 2048 (1..4095) picks
-     * knot j = k' >> 7 with weight w = k' & 127 toward j + 1; the output is 1/4 the mixer's,
-     * 3/4 the APM's (issue 17: -181 bytes on the intro's stream). Only the nearer knot
-     * learns. The coder needs 1..4095: p in 1..4095, a in 0..4095, so (p + 3 a + 3) >> 2 stays in 1..4095. */
+    m->fp = p;
+    /* Final APMs: the mixed stretch k + 2048 (1..4095) picks knot j = k' >> 7 with weight
+     * w = k' & 127 toward j + 1, in a row by the partial byte (order 0) and in one by the
+     * partial byte and the low byte of the x86 parser's opcode; the output is 2/8 the
+     * mixer's, 3/8 each APM's. Only the nearer knot learns. The coder needs 1..4095:
+     * (2 p + 3 a + 3 a2 + 7) >> 3 with p in 1..4095 and a, a2 in 0..4095 stays there. */
     {
         uint32_t s = (uint32_t)(k + 2048), j = s >> 7, w = s & 127;
+        uint32_t r2 = 256 + (m->c0 | (m->xop & 0xFF) << 8);
         const uint16_t* t = m->apm + m->c0 * 33 + j;
+        const uint16_t* t2 = m->apm + r2 * 33 + j;
         int32_t a = (int32_t)(t[0] * (128 - w) + t[1] * w) >> 11;
+        int32_t a2 = (int32_t)(t2[0] * (128 - w) + t2[1] * w) >> 11;
         m->aidx = m->c0 * 33 + j + (w >> 6);
-        p = (p + 3 * a + 3) >> 2;
+        m->aidx2 = r2 * 33 + j + (w >> 6);
+        p = (2 * p + 3 * a + 3 * a2 + 7) >> 3;
     }
     return p;
 }
@@ -429,41 +506,37 @@ PK_API void pk_update(PkModel* m, int y)
     uint32_t i, n = m->cfg.n;
     int32_t k, nm = m->cfg.mix[1] == 0xFF ? 1 : 2;
     uint32_t lim = m->cfg.limit;
-    /* counters */
+    /* counters: p moves by 1/(n + 1.5) toward the bit, n counts up to the limit */
     for (i = 0; i < n; i++) {
         uint32_t s = m->ht[m->idx[i]];
-        int32_t p = (int32_t)((s >> 10) ^ 0x200000), c = s & 1023;
+        uint32_t p = (s >> 16) ^ 0x8000, c = PK_SLOT_N(s);
         if (y)
-            p += (((0x3FFFFF - p) >> 8) * m->rt[c]) >> 8;
+            p += ((0xFFFF - p) * m->rt[c]) >> 16;
         else
-            p -= ((p >> 8) * m->rt[c]) >> 8;
-        if ((uint32_t)c < lim) c++;
-        m->ht[m->idx[i]] = ((uint32_t)p ^ 0x200000) << 10 | c;
+            p -= (p * m->rt[c]) >> 16;
+        if (c < lim) c++;
+        m->ht[m->idx[i]] = (p ^ 0x8000) << 16 | m->chk[i] << 9 | (uint32_t)y << 8 | (s >> 1 & 128) | c;
     }
     {
         int32_t v = m->apm[m->aidx];
         m->apm[m->aidx] = (uint16_t)(v + ((((y << 16) - y) - v) >> 7));
+        v = m->apm[m->aidx2];
+        m->apm[m->aidx2] = (uint16_t)(v + ((((y << 16) - y) - v) >> 6));
     }
     if (m->midx != 0xFFFF) {
         int32_t v = m->msm[m->midx];
         m->msm[m->midx] = (uint16_t)(v + ((((y << 16) - v) >> 6)));
     }
     /* mixers */
-    for (k = 0; k < nm; k++) {
-        int32_t err = ((y << 12) - m->pm[k]) * m->cfg.lr;
-        int32_t* w = m->w + m->wset[k];
-        for (i = 0; i < (uint32_t)m->nin; i++) {
-            int32_t v = w[i] + ((m->x[i] * err) >> 14);
-            if (v > 0xFFFFF) v = 0xFFFFF;
-            if (v < -0xFFFFF) v = -0xFFFFF;
-            w[i] = v;
-        }
-    }
+    if (nm == 2) pk_train(m->fx, m->fw + m->fset, 3, ((y << 12) - m->fp) * 4);
+    for (k = 0; k < nm; k++)
+        pk_train(m->x, m->w + m->wset[k], (uint32_t)m->nin, ((y << 12) - m->pm[k]) * m->cfg.lr);
     /* bit / byte state */
     m->c0 = m->c0 << 1 | (uint32_t)y;
     if (++m->bits == 8) {
         uint8_t c = (uint8_t)m->c0;
         uint32_t mml = m->cfg.mml, pos;
+        m->opb[m->okey] = c;
         m->buf[m->pos++] = c;
         pos = m->pos;
         pk_x86_parse(m, c);

@@ -50,7 +50,7 @@ VAR S_bits, 4
 VAR S_xop, 4
 VAR S_nin, 4
 VAR S_nm, 4         ; number of mixers, 1 or 2
-VAR S_dot, 8
+VAR S_dot, 12       ; the mixers' outputs, then 256: the final mixer's inputs (model.h: fx)
 VAR S_pm, 8
 VAR S_ws, 8         ; weight set of each mixer (byte offset into w)
 VAR S_mptr, 4
@@ -75,17 +75,24 @@ VAR S_mask, 4       ; -> its { mask, sel } pairs
 VAR S_y, 4
 VAR S_pr, 4         ; protection table
 VAR S_apm, 4        ; final APM: 256 x 33 u16 (model.h's apm)
-VAR S_aidx, 4       ; -> the knot the prediction's bit updates (model.h: aidx, an index)
+VAR S_aidx, 4       ; -> the knots the prediction's bit updates (model.h: aidx, aidx2,
+VAR S_aidx2, 4      ;    indices); S_aidx2 must follow S_aidx (apmk)
+VAR S_fw, 4         ; final mixer weights, 256 x 4 dwords
+VAR S_fset, 4       ; -> the final mixer's weight set (model.h: fset, an index)
+VAR S_fp, 4         ; the final mixer's probability
+VAR S_opb, 4        ; operand history, 65536 bytes
+VAR S_okey, 4       ; its entry for the byte to come
 VAR S_xk, 1
 VAR S_xrem, 1
 VAR S_ximm, 1
 VAR S_xo16, 1
 VAR S_xmod, 1
-VAR S_limit, 1      ; limit lr mix0 mix1 mml xmask(2): the config tail, in order
+VAR S_limit, 1      ; limit lr mix0 mix1 mml flags: the config tail, in order
 VAR S_lr, 1
 VAR S_mix0, 1
 VAR S_mix1, 1
 VAR S_mml, 1
+VAR S_flags, 1      ; PK_F_X86OPS (1): structural value 3 is the operand history
 VAR S_xv, 4 * 8     ; pk_byte_ctx's structural values; 0, 1, 2, 4, 5 are parser state
 %define S_xs     S_xv          ; x86 state: kind << 12 | bytes left << 9 | opcode
 %define S_xprev  S_xv + 4      ; the previous instruction's opcode
@@ -99,8 +106,10 @@ VAR S_xv, 4 * 8     ; pk_byte_ctx's structural values; 0, 1, 2, 4, 5 are parser 
 %define A_idx 192   ; idx[16]
 %define A_msm 256   ; msm[64] (u16)
 %define A_rt  384   ; rt[256] (u16)
-%define A_x   896   ; x[34]: the model inputs; ends at 1032 + 128 < PK_MODEL_RESERVE
-%define NIN   34    ; PK_NIN
+%define A_x   896   ; x[66]: the model inputs
+%define A_chk 1160  ; chk[16]: the slots' checks; ends at 1224 + 128 < PK_MODEL_RESERVE
+%define NIN   66    ; PK_NIN
+%define APM_ROWS (256 + 65536)
 
 start:
     call .b
@@ -174,7 +183,11 @@ start:
     mov [ebp + S_st], edi
     lea eax, [edi + 8192]
     mov [ebp + S_apm], eax
-    add eax, 256 * 33 * 2 + 8
+    add eax, APM_ROWS * 33 * 2
+    mov [ebp + S_fw], eax
+    add eax, 256 * 4 * 4
+    mov [ebp + S_opb], eax
+    add eax, 65536 + 8
     mov [ebp + S_buf], eax
     ; st[j] = first i in -2047..2047 with squash(i) >= j (squash(2047) = 4095,
     ; so every j < 4096 is reached and model.h's 2047 tail is empty)
@@ -207,9 +220,9 @@ start:
     lea edi, [ebp + A_msm]
     mov eax, 32768
     rep stosw
-    ; APM rows: the knots << 4 (pk_init), 256 rows
+    ; APM rows: the knots << 4 (pk_init), 256 + 65536 rows
     mov edi, [ebp + S_apm]
-    xor ebx, ebx
+    mov ebx, APM_ROWS
 .ar:
     mov edx, [ebp + S_par]
     add edx, p_sq - p_blob
@@ -221,7 +234,7 @@ start:
     inc edx
     inc edx
     loop .ak
-    dec bl
+    dec ebx
     jnz .ar
 
     ; ---- pk_dec_init
@@ -252,11 +265,11 @@ start:
     lea esi, [edi + 5]
     mov [ebp + S_mask], esi
     lea esi, [esi + ecx * 2]
-    lea ecx, [ecx * 2 + 2]
+    lea ecx, [ecx * 4 + 2]
     mov [ebp + S_nin], ecx
     lea edi, [ebp + S_limit]
     movsd
-    movsb
+    movsw
     push esi                        ; next part
     ; pk_part
     xor eax, eax
@@ -284,6 +297,17 @@ start:
     rep stosd
     dec edx
     jnz .wi
+    mov edi, [ebp + S_fw]           ; the final mixer: 32768, 32768, 0, 0 per set
+    mov dh, 1                       ; edx = 256 sets
+.fi:
+    mov eax, 32768
+    stosd
+    stosd
+    xor eax, eax
+    stosd
+    stosd
+    dec edx
+    jnz .fi
     and dword [ebp + S_mlen], 0
     call byte_ctx
 
@@ -293,40 +317,73 @@ start:
     jae near .dend
 
     ; ---- pk_predict
-    xor ebx, ebx
-    mov ecx, [ebp + S_sh]
-    mov esi, [ebp + S_ht]
-    mov edi, [ebp + S_st]
+    xor ebx, ebx                    ; i
 .pi:
     cmp ebx, [ebp + S_n]
     jae .pm
     mov eax, [ebp + A_h + ebx * 4]
-    add eax, [ebp + S_c0]
+    add eax, [ebp + S_c0]           ; hc
+    imul edx, eax, 0x85EBCA6B
+    shr edx, 25                     ; the slot's check
+    mov [ebp + A_chk + ebx * 4], edx
     imul eax, eax, 0x9E3779B1
+    mov ecx, [ebp + S_sh]
     shr eax, cl
     mov [ebp + A_idx + ebx * 4], eax
-    mov eax, [esi + eax * 4]
-    mov edx, eax
-    shr eax, 20
-    xor ah, 8                       ; ^ 2048
-    movsx eax, word [edi + eax * 2]
-    mov [ebp + A_x + ebx * 4], eax
-    and edx, 1023                   ; newness: 256 >> min(count, 8)
-    push ecx
-    mov ecx, edx
-    cmp ecx, 8
+    mov esi, [ebp + S_ht]
+    lea esi, [esi + eax * 4]        ; &ht[j]
+    mov eax, [esi]                  ; s
+    mov ecx, eax
+    shr ecx, 9
+    and ecx, 127
+    cmp ecx, edx
+    je .pk
+    shl edx, 9                      ; another context's slot: it starts over
+    mov [esi], edx
+    xchg eax, edx
+.pk:
+    mov edx, eax                    ; x[i] = st[p >> 4], p >> 4 = s >> 20 ^ 0x800
+    shr edx, 20
+    xor dh, 8
+    mov ecx, [ebp + S_st]
+    movsx edx, word [ecx + edx * 2]
+    lea edi, [ebp + A_x + ebx * 4]
+    mov [edi], edx
+    mov esi, [ebp + S_n]
+    lea edi, [edi + esi * 4 + 8]    ; &x[n + 2 + i]
+    shl esi, 2                      ; n * 4: from one group of inputs to the next
+    mov ecx, eax
+    and ecx, 127                    ; c
+    push ecx                        ; newness: 256 >> min(c, 8)
+    cmp cl, 8
     jbe .pn
     mov cl, 8
 .pn:
-    mov eax, 256
-    shr eax, cl
+    mov edx, 256
+    shr edx, cl
     pop ecx
-    mov edx, [ebp + S_n]
-    add edx, ebx
-    mov [ebp + A_x + 8 + edx * 4], eax
+    mov [edi], edx
+    xor edx, edx                    ; x[2n + 2 + i]: c ? (s & 256 ? 256 : -256) : 0
+    jecxz .pb
+    mov dh, 1
+    test ah, 1
+    jnz .pb
+    neg edx
+.pb:
+    mov [edi + esi], edx
+    xor edx, edx                    ; x[3n + 2 + i]: c >= 2 ? (s & 128 ? 128 : -128) : 0
+    cmp ecx, 2
+    jb .pc
+    mov dl, 128
+    test al, al
+    js .pc
+    neg edx
+.pc:
+    mov [edi + esi * 2], edx
     inc ebx
     jmp .pi
 .pm:                                ; match model
+    mov edi, [ebp + S_st]
     mov ecx, ebx                    ; n
     and dword [ebp + A_x + ecx * 4], 0
     or dword [ebp + S_midx], -1     ; model.h: 0xFFFF (no match)
@@ -376,67 +433,48 @@ start:
     add eax, edx
     imul eax, eax, NIN * 4
     mov [ebp + S_ws + ebx * 4], eax
-    mov esi, [ebp + S_w]
-    add esi, eax
-    xor ecx, ecx
-    xor edi, edi
-.md:
-    mov eax, [ebp + A_x + ecx * 4]
-    imul eax, [esi + ecx * 4]
-    sar eax, 8
+    mov edi, [ebp + S_w]
     add edi, eax
-    inc ecx
-    cmp ecx, [ebp + S_nin]
-    jb .md
-    sar edi, 8
-    mov eax, 2047
-    cmp edi, eax
-    jle .c1
-    mov edi, eax
-.c1:
-    neg eax
-    cmp edi, eax
-    jge .c2
-    mov edi, eax
-.c2:
-    mov [ebp + S_dot + ebx * 4], edi
-    mov eax, edi
+    lea esi, [ebp + A_x]
+    mov ecx, [ebp + S_nin]
+    call mdot
+    mov [ebp + S_dot + ebx * 4], eax
     call squash
     mov [ebp + S_pm + ebx * 4], eax
     inc ebx
     cmp ebx, [ebp + S_nm]
     jb .mk
+    mov eax, [ebp + S_dot]          ; k: one mixer's output, or the final mixer's of two
     cmp bl, 2
-    mov eax, [ebp + S_dot]          ; k: one mixer's dot, or the average of two
     jne .p0
-    add eax, [ebp + S_dot + 4]
-    sar eax, 1
+    mov dword [ebp + S_dot + 8], 256
+    mov edi, [ebp + S_c0]
+    shl edi, 4
+    add edi, [ebp + S_fw]
+    mov [ebp + S_fset], edi
+    lea esi, [ebp + S_dot]
+    push 3
+    pop ecx
+    call mdot
 .p0:
     push eax
     call squash                     ; p
+    mov [ebp + S_fp], eax
     pop ecx
-    add ecx, 2048                   ; the APM: s = k + 2048, j = s >> 7, w = s & 127
+    add ecx, 2048                   ; the APMs: s = k + 2048, j = s >> 7, w = s & 127
     mov edx, ecx
     shr ecx, 7
     and edx, 127
-    imul esi, [ebp + S_c0], 33
-    add esi, ecx
-    add esi, esi
-    add esi, [ebp + S_apm]          ; -> apm[c0 * 33 + j]
-    mov ecx, edx
-    shr ecx, 6
-    lea ecx, [esi + ecx * 2]
-    mov [ebp + S_aidx], ecx         ; the nearer knot learns
-    movzx ecx, word [esi]
-    movzx edi, word [esi + 2]
-    sub edi, ecx
-    imul edi, edx
-    shl ecx, 7
-    add ecx, edi                    ; t0 (128 - w) + t1 w
-    shr ecx, 11                     ; a
-    lea eax, [eax + ecx * 2 + 3]
-    add eax, ecx
-    shr eax, 2                      ; (p + 3 a + 3) >> 2
+    lea eax, [eax * 2 + 7]          ; (2 p + 3 a + 3 a2 + 7) >> 3
+    lea edi, [ebp + S_aidx]
+    mov esi, [ebp + S_c0]           ; row c0
+    call apmk
+    movzx esi, byte [ebp + S_xop]   ; row 256 + (c0 | (xop & 255) << 8)
+    inc esi
+    shl esi, 8
+    add esi, [ebp + S_c0]
+    call apmk
+    shr eax, 3
 .p1:
     ; ---- pk_dec_bit, eax = p
     mov ecx, [ebp + S_x1]
@@ -476,26 +514,25 @@ start:
     mov edi, [ebp + A_idx + ecx * 4]
     shl edi, 2
     add edi, [ebp + S_ht]
-    mov eax, [edi]
-    movzx ebx, ax
-    and bh, 3                       ; n
-    shr eax, 10
-    btc eax, 21                     ; p
+    mov eax, [edi]                  ; s
+    push eax
+    movzx ebx, al
+    and bl, 127                     ; n
+    shr eax, 16
+    xor ah, 0x80                    ; p
     movzx edx, word [ebp + A_rt + ebx * 2]
     test byte [ebp + S_y], 1
     jz .u0
-    mov esi, 0x3FFFFF
+    mov esi, 0xFFFF
     sub esi, eax
-    shr esi, 8
     imul esi, edx
-    shr esi, 8
+    shr esi, 16
     add eax, esi
     jmp .u1
 .u0:
     mov esi, eax
-    shr esi, 8
     imul esi, edx
-    shr esi, 8
+    shr esi, 16
     sub eax, esi
 .u1:
     movzx edx, byte [ebp + S_limit]
@@ -503,22 +540,29 @@ start:
     jae .u2
     inc ebx
 .u2:
-    btc eax, 21
-    shl eax, 10
-    or eax, ebx
+    xor ah, 0x80
+    shl eax, 16
+    or eax, ebx                     ; p << 16 | chk << 9 | y << 8 | the bit before << 7 | n
+    mov edx, [ebp + A_chk + ecx * 4]
+    shl edx, 9
+    or eax, edx
+    pop edx
+    shr edx, 1
+    and edx, 128
+    or eax, edx
+    mov edx, [ebp + S_y]
+    shl edx, 8
+    or eax, edx
     mov [edi], eax
     inc ecx
     jmp .uc
 .um:
-    mov edi, [ebp + S_aidx]         ; apm += ((y << 16) - y - apm) >> 7
-    movzx eax, word [edi]
-    mov edx, [ebp + S_y]
-    shl edx, 16
-    sub edx, [ebp + S_y]
-    sub edx, eax
-    sar edx, 7
-    add eax, edx
-    mov [edi], ax
+    mov edi, [ebp + S_aidx]         ; apm += ((y << 16) - y - apm) >> 7, apm2 ... >> 6
+    mov cl, 7
+    call apmu
+    mov edi, [ebp + S_aidx2]
+    dec ecx
+    call apmu
     mov eax, [ebp + S_midx]
     test eax, eax
     js .umx
@@ -531,6 +575,18 @@ start:
     add eax, edx
     mov [edi], ax
 .umx:
+    cmp byte [ebp + S_nm], 2        ; the final mixer: err = ((y << 12) - fp) * 4
+    jne .uf
+    mov eax, [ebp + S_y]
+    shl eax, 12
+    sub eax, [ebp + S_fp]
+    shl eax, 2
+    lea esi, [ebp + S_dot]
+    mov edi, [ebp + S_fset]
+    push 3
+    pop ecx
+    call mtrain
+.uf:
     xor ebx, ebx
 .uk:
     mov eax, [ebp + S_y]
@@ -538,29 +594,11 @@ start:
     sub eax, [ebp + S_pm + ebx * 4]
     movzx edx, byte [ebp + S_lr]
     imul eax, edx                   ; err
-    mov esi, [ebp + S_w]
-    add esi, [ebp + S_ws + ebx * 4]
-    xor ecx, ecx
-    mov edi, 0xFFFFF
-.uw:
-    mov edx, [ebp + A_x + ecx * 4]
-    imul edx, eax
-    sar edx, 14
-    add edx, [esi + ecx * 4]
-    cmp edx, edi
-    jle .w1
-    mov edx, edi
-.w1:
-    neg edi
-    cmp edx, edi
-    jge .w2
-    mov edx, edi
-.w2:
-    neg edi
-    mov [esi + ecx * 4], edx
-    inc ecx
-    cmp ecx, [ebp + S_nin]
-    jb .uw
+    mov edi, [ebp + S_w]
+    add edi, [ebp + S_ws + ebx * 4]
+    lea esi, [ebp + A_x]
+    mov ecx, [ebp + S_nin]
+    call mtrain
     inc ebx
     cmp ebx, [ebp + S_nm]
     jb .uk
@@ -573,6 +611,9 @@ start:
     cmp byte [ebp + S_bits], 8
     jne .dloop
     movzx eax, al
+    mov edx, [ebp + S_okey]         ; operand history
+    add edx, [ebp + S_opb]
+    mov [edx], al
     mov edi, [ebp + S_buf]
     mov edx, [ebp + S_pos]
     mov [edi + edx], al
@@ -806,6 +847,88 @@ fail:
     push 1
     call eax
 
+; pk_dot: esi = inputs, edi = weights, ecx = count (> 0) -> eax = sum((x w) >> 8) >> 8
+; clamped to +-2047; clobbers ecx, edx
+mdot:
+    xor edx, edx
+.d:
+    mov eax, [esi + ecx * 4 - 4]
+    imul eax, [edi + ecx * 4 - 4]
+    sar eax, 8
+    add edx, eax
+    loop .d
+    sar edx, 8
+    mov eax, 2047
+    cmp edx, eax
+    jg .d1
+    neg eax
+    cmp edx, eax
+    jl .d1
+    xchg eax, edx
+.d1:
+    ret
+
+; pk_train: esi = inputs, edi = weights, ecx = count (> 0), eax = err;
+; w += (x err) >> 14 clamped to +-(2^20 - 1); clobbers ecx, edx
+mtrain:
+    push ebx
+    mov ebx, 0xFFFFF
+.t:
+    mov edx, [esi + ecx * 4 - 4]
+    imul edx, eax
+    sar edx, 14
+    add edx, [edi + ecx * 4 - 4]
+    cmp edx, ebx
+    jle .t1
+    mov edx, ebx
+.t1:
+    neg ebx
+    cmp edx, ebx
+    jge .t2
+    mov edx, ebx
+.t2:
+    neg ebx
+    mov [edi + ecx * 4 - 4], edx
+    loop .t
+    pop ebx
+    ret
+
+; one APM of pk_predict: esi = row, ecx = knot j, edx = weight w; eax += 3 a; the
+; nearer knot's address goes to [edi], edi += 4; clobbers ebx, esi
+apmk:
+    imul esi, esi, 33
+    add esi, ecx
+    add esi, esi
+    add esi, [ebp + S_apm]          ; -> apm[row * 33 + j]
+    mov ebx, edx
+    shr ebx, 6
+    lea ebx, [esi + ebx * 2]
+    mov [edi], ebx
+    scasd                           ; edi += 4 (the compare is not used)
+    movzx ebx, word [esi]
+    movzx esi, word [esi + 2]
+    sub esi, ebx
+    imul esi, edx
+    shl ebx, 7
+    add ebx, esi                    ; t0 (128 - w) + t1 w
+    shr ebx, 11                     ; a
+    add eax, ebx
+    add eax, ebx
+    add eax, ebx
+    ret
+
+; an APM knot at edi learns the bit: v += ((y << 16) - y - v) >> cl; clobbers eax, edx
+apmu:
+    movzx eax, word [edi]
+    mov edx, [ebp + S_y]
+    shl edx, 16
+    sub edx, [ebp + S_y]
+    sub edx, eax
+    sar edx, cl
+    add eax, edx
+    mov [edi], ax
+    ret
+
 ; pk_squash(eax) for eax in -2047..2047 (every caller's range: model.h's
 ; clamps are never reached); clobbers edx
 squash:
@@ -890,8 +1013,27 @@ mixctx:
 
 ; pk_byte_ctx; clobbers all but ebp
 byte_ctx:
-    mov eax, [ebp + S_pos]          ; the computed structural values: 3, 6, 7
+    mov eax, [ebp + S_xs]           ; the computed structural values: 3, 6, 7
+    imul eax, eax, 0x9E3779B1       ; operand history entry: (xs * k1 ^ xmodrm * k2) >> 16
+    imul edx, [ebp + S_xmodrm], 0x85EBCA6B
+    xor eax, edx
+    shr eax, 16
+    mov [ebp + S_okey], eax
+    test byte [ebp + S_flags], 1
+    jnz .bx
+    mov eax, [ebp + S_pos]          ; 3: the column
     and eax, 3
+    jmp .b3
+.bx:
+    add eax, [ebp + S_opb]          ; 3 with PK_F_X86OPS: in a displacement or immediate
+    movzx eax, byte [eax]           ; (kind >= 4) opb[okey] | 0x100 | kind << 9, else 0
+    movzx edx, byte [ebp + S_xk]
+    shl edx, 9
+    lea eax, [eax + edx + 0x100]
+    cmp dh, 4 << 1
+    jae .b3
+    xor eax, eax
+.b3:
     mov [ebp + S_xv + 12], eax
     mov eax, [ebp + S_xs]
     mov edx, eax
