@@ -17,12 +17,12 @@
  *     values" a context may contain.
  *   - context-mixing bit model: up to PK_MAXM hashed context models, each a
  *     Crinkler-style byte mask over the previous 8 bytes plus a mask over the
- *     8 structural values, plus a match model, mixed by up to two logistic
- *     mixers (weight sets picked by a small context), averaged in the logistic
- *     domain.  Each context model gives the mixers two inputs: its
- *     prediction and how new its context is (256 >> count).  (An order-1 APM
- *     was tried: it gained 0.25% on the intro and cost more stub bytes than
- *     that; an order-0 one gains 0.4% with the present model.)
+ *     8 structural values, plus a match model.  Slots carry a check (a slot of
+ *     another context starts over) and the last two bits seen.  Each context
+ *     model gives the mixers four inputs: its prediction, how new its context
+ *     is (256 >> n) and those two bits.  Two logistic mixers (weight sets
+ *     picked by a small context), a final mixer of the two, then two APMs
+ *     (order 0, and by the opcode).
  *   - carry-less 32-bit binary arithmetic coder (decoder always; encoder
  *     unless PK_DECODER_ONLY).
  *   - the stage-1 model that unpacks the stage-2 stub (stage1.asm).
