@@ -146,8 +146,11 @@ function(intro_variant)
             # ld writes a relocation table for any image with exports (the hybrid-GPU DWORDs of
             # src/platform/win32/main.cpp), --disable-reloc-section notwithstanding. The image
             # has a fixed base and needs none: the table goes (the packer would drop it too).
+            # objcopy stamps a PE it rewrites with the time unless SOURCE_DATE_EPOCH says
+            # otherwise: 0, as the linker's --no-insert-timestamp.
             add_custom_command(TARGET ${V_NAME} POST_BUILD
-                COMMAND ${CMAKE_OBJCOPY} -R .reloc $<TARGET_FILE:${V_NAME}>
+                COMMAND ${CMAKE_COMMAND} -E env SOURCE_DATE_EPOCH=0
+                        ${CMAKE_OBJCOPY} -R .reloc $<TARGET_FILE:${V_NAME}>
                 VERBATIM)
         endif()
     elseif(V_KIND STREQUAL "library")
@@ -181,15 +184,17 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
         -mno-stack-arg-probe -mpreferred-stack-boundary=2 -fomit-frame-pointer -fno-ident
         -ffunction-sections -fdata-sections -fno-tree-loop-distribute-patterns
         -fno-builtin-memset -Wall -Wundef -Wno-missing-field-initializers)
+    # No time stamp (ld's default is the link time): the same source gives the same bytes, so
+    # the size ledger's raw-LZMA reference of the unpacked exe does not move between builds.
     set(LINK_FLAGS
-        -nostdlib -s -Wl,-e,_entry@0 -Wl,--subsystem,windows -Wl,--gc-sections
+        -nostdlib -s -Wl,-e,_entry@0 -Wl,--subsystem,windows -Wl,--gc-sections -Wl,--no-insert-timestamp
         -Wl,--disable-dynamicbase -Wl,--image-base,0x400000 -Wl,--disable-reloc-section
         # The whole stack committed up front: frames are not probed (-mno-stack-arg-probe).
         -Xlinker --stack -Xlinker 0x200000,0x200000)
     # The fallback: the same code linked as an ordinary exe (antivirus tools flag packed exes
     # with fixed bases and no relocations; this one is not size-judged).
     set(ORDINARY_LINK_FLAGS
-        -nostdlib -s -Wl,-e,_entry@0 -Wl,--subsystem,windows -Wl,--gc-sections
+        -nostdlib -s -Wl,-e,_entry@0 -Wl,--subsystem,windows -Wl,--gc-sections -Wl,--no-insert-timestamp
         -Wl,--dynamicbase -Wl,--nxcompat
         -Xlinker --stack -Xlinker 0x200000,0x200000)
 
