@@ -134,7 +134,6 @@ typedef struct {
     uint16_t* apm; /* final APMs: 256 rows by c0, then 65536 by c0 and the opcode's low byte;
                       33 knots each (16-bit probabilities) */
     int32_t* fw;   /* final mixer: 256 sets (by c0) x 4 weights (two mixers, bias, unused) */
-    int32_t fx[4]; /* final mixer's inputs: the two mixers' outputs (stretch) and the bias */
     uint8_t* opb;  /* operand history: 65536 bytes */
     uint8_t* buf; /* history; buf[-8..-1] must be readable zeros */
     uint32_t tbits;
@@ -149,7 +148,8 @@ typedef struct {
     uint32_t word;          /* hash of the run of [A-Za-z0-9_] bytes before (0 after others) */
     uint32_t xv[8];         /* the structural values of the byte to come (pk_byte_ctx) */
     int32_t nin;
-    int32_t dot[2], pm[2]; /* mixer outputs (stretch / prob) */
+    int32_t dot[3], pm[2]; /* mixer outputs (stretch / prob); dot[2] = 256, the bias: dot is
+                              the final mixer's input vector */
     uint32_t wset[2];
     uint32_t mptr, mlen, mbit, midx; /* match model */
     uint32_t aidx, aidx2;            /* the APM knots the last prediction updates */
@@ -474,11 +474,9 @@ PK_API int pk_predict(PkModel* m)
     if (nm == 2) {
         /* a final mixer of the two and a bias, weights by the partial byte (issue 17: -48
          * bytes on the intro against their average) */
-        m->fx[0] = m->dot[0];
-        m->fx[1] = m->dot[1];
-        m->fx[2] = 256;
+        m->dot[2] = 256;
         m->fset = m->c0 * 4;
-        k = pk_dot(m->fx, m->fw + m->fset, 3);
+        k = pk_dot(m->dot, m->fw + m->fset, 3);
     }
     p = pk_squash(k);
     m->fp = p;
@@ -528,7 +526,7 @@ PK_API void pk_update(PkModel* m, int y)
         m->msm[m->midx] = (uint16_t)(v + ((((y << 16) - v) >> 6)));
     }
     /* mixers */
-    if (nm == 2) pk_train(m->fx, m->fw + m->fset, 3, ((y << 12) - m->fp) * 4);
+    if (nm == 2) pk_train(m->dot, m->fw + m->fset, 3, ((y << 12) - m->fp) * 4);
     for (k = 0; k < nm; k++)
         pk_train(m->x, m->w + m->wset[k], (uint32_t)m->nin, ((y << 12) - m->pm[k]) * m->cfg.lr);
     /* bit / byte state */

@@ -50,7 +50,7 @@ VAR S_bits, 4
 VAR S_xop, 4
 VAR S_nin, 4
 VAR S_nm, 4         ; number of mixers, 1 or 2
-VAR S_dot, 12       ; the mixers' outputs, then 256: the final mixer's inputs (model.h: fx)
+VAR S_dot, 12       ; the mixers' outputs, then 256: the final mixer's inputs (model.h: dot)
 VAR S_pm, 8
 VAR S_ws, 8         ; weight set of each mixer (byte offset into w)
 VAR S_mptr, 4
