@@ -223,8 +223,8 @@ def case_no_ffmpeg(args, work):
     check(not leftovers(work), "temporary files left: %s" % leftovers(work))
 
 
-def ffmpeg_writing(path_prefix):
-    """Pids of processes whose command line names a file starting with `path_prefix`."""
+def processes(matches):
+    """Pids of processes whose argv (a list of bytes) `matches` accepts."""
     pids = []
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
@@ -234,9 +234,15 @@ def ffmpeg_writing(path_prefix):
                 argv = f.read().split(b"\0")
         except OSError:
             continue
-        if any(a.startswith(path_prefix.encode()) and a.endswith(b".part") for a in argv):
+        if matches(argv):
             pids.append(int(entry))
     return pids
+
+
+def ffmpeg_writing(path_prefix):
+    """Pids of processes whose command line names a file starting with `path_prefix`."""
+    return processes(lambda argv: any(a.startswith(path_prefix.encode()) and a.endswith(b".part")
+                                      for a in argv))
 
 
 def case_interrupt(args, work):
@@ -526,18 +532,7 @@ def case_safety(args, work):
 
 def running(program):
     """Pids of processes whose command line contains `program`."""
-    pids = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open("/proc/%s/cmdline" % entry, "rb") as f:
-                argv = f.read().split(b"\0")
-        except OSError:
-            continue
-        if program.encode() in argv:
-            pids.append(int(entry))
-    return pids
+    return processes(lambda argv: program.encode() in argv)
 
 
 CASES = {"safety": case_safety, "capture": case_capture, "bad_args": case_bad_args, "no_ffmpeg": case_no_ffmpeg,
