@@ -227,15 +227,19 @@ def parse(text):
                 i += 1
                 return words[i - 1]
 
+            def one_of(name, options, kind):
+                column, arg = argument(kind)
+                if arg not in options:
+                    raise StoryError(number, column, "unknown %s '%s' (one of %s)" % (name, arg, " ".join(options)))
+                return arg
+
             if what in ("key", "cut"):
                 if current is not None:
                     raise StoryError(number, c, "one key per line")
                 current = Key(eighths, what == "cut", number)
                 story.keys.append(current)
             elif what == "view":
-                ac, arg = argument("eyes, robot, start or stop")
-                if arg not in VIEWS:
-                    raise StoryError(number, ac, "unknown view '%s' (one of %s)" % (arg, " ".join(VIEWS)))
+                arg = one_of("view", VIEWS, "eyes, robot, start or stop")
                 story.events.append(Event(eighths, "view", arg, number))
             elif what == "flash":
                 story.events.append(Event(eighths, "flash", None, number))
@@ -249,9 +253,7 @@ def parse(text):
                     raise StoryError(number, bc, "a fade lasts 0.5 to 127.5 beats, in halves")
                 story.events.append(Event(eighths, "fade_" + direction, int(length * 2), number))
             elif what == "card":
-                ac, arg = argument("title, credits or none")
-                if arg not in CARDS:
-                    raise StoryError(number, ac, "unknown card '%s' (one of %s)" % (arg, " ".join(CARDS)))
+                arg = one_of("card", CARDS, "title, credits or none")
                 story.events.append(Event(eighths, "card", arg, number))
             elif what == "visor":
                 ac, arg = argument("a glow in percent")
