@@ -158,9 +158,10 @@ function(intro_variant)
         target_include_directories(${V_NAME} PUBLIC ${CMAKE_SOURCE_DIR}/src
             ${CMAKE_SOURCE_DIR}/shaders ${gen} ${SONG_DIR})
         target_compile_definitions(${V_NAME} PUBLIC ${V_SWITCHES})
-        # The synth's threads (audio/workers.h) natively: std::thread.
-        target_link_libraries(${V_NAME} PUBLIC intro_workers)
-        target_compile_options(${V_NAME} PRIVATE ${WARNINGS})
+        # The synth's threads (audio/workers.h) natively: std::thread. The float maths: the
+        # portable ones, whatever the CPU (src/platform/native/portable_math.cpp).
+        target_link_libraries(${V_NAME} PUBLIC intro_workers intro_portable_math)
+        target_compile_options(${V_NAME} PRIVATE ${WARNINGS} ${PORTABLE_FP})
     else()
         message(FATAL_ERROR "intro_variant(${V_NAME}): KIND must be win32-exe or library")
     endif()
@@ -222,6 +223,20 @@ add_library(intro_workers STATIC ${CMAKE_SOURCE_DIR}/src/platform/native/workers
 target_include_directories(intro_workers PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(intro_workers PUBLIC Threads::Threads)
 
+# A frame must not depend on the CPU that rendered it (issue 23). No contraction of a * b + c
+# into an FMA where a build targets a CPU that has one (-march=native), and every float maths
+# function of the core taken from portable_math.cpp instead of glibc's libm, whose versions
+# are picked at load time by the CPU's features: the linker redirects the core's calls
+# (--wrap=sinf makes a reference to sinf one to __wrap_sinf), the shared libraries' own calls
+# (Mesa's) stay glibc's. tests/golden/portable_maths.py checks that no binary kept one.
+set(PORTABLE_FP -ffp-contract=off)
+set(PORTABLE_MATH_FUNCTIONS sinf cosf sincosf tanf asinf acosf atanf atan2f expf exp2f logf log2f powf)
+add_library(intro_portable_math STATIC ${CMAKE_SOURCE_DIR}/src/platform/native/portable_math.cpp)
+target_compile_options(intro_portable_math PRIVATE ${WARNINGS} ${PORTABLE_FP})
+foreach(function ${PORTABLE_MATH_FUNCTIONS})
+    target_link_options(intro_portable_math INTERFACE "LINKER:--wrap=${function}")
+endforeach()
+
 # The core for the runner and the tests (readable shaders, diagnostics, the test scenes), and a
 # second copy with the compo exe's minified shaders behind intro-headless-minified, which
 # proves the minifier changes no frame.
@@ -234,7 +249,7 @@ foreach(variant "" "-minified")
     add_executable(intro-headless${variant} ${HEADLESS_SOURCES})
     target_link_libraries(intro-headless${variant} PRIVATE intro_core${suffix} PkgConfig::EGL
         PkgConfig::OSMESA PNG::PNG)
-    target_compile_options(intro-headless${variant} PRIVATE ${WARNINGS})
+    target_compile_options(intro-headless${variant} PRIVATE ${WARNINGS} ${PORTABLE_FP})
 endforeach()
 
 # ---- build/intro-edit: the live edit mode (issue 18, src/platform/edit) ----------------------

@@ -1,4 +1,6 @@
-// The runtime replacements the exe links instead of a C runtime, against libm / libc.
+// The runtime replacements the exe links instead of a C runtime, against the native build's
+// float maths (src/platform/native/portable_math.cpp, itself checked against glibc's double
+// functions in test_portable_math.cpp) and libc.
 #include <gtest/gtest.h>
 #include <math.h>
 #include <string.h>
