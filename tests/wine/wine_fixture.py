@@ -9,6 +9,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
+
 
 def state_dir(build):
     return os.path.join(os.path.abspath(build), "wine")
@@ -23,6 +26,10 @@ def wine_env(build):
     env.update(DISPLAY=display, WINEPREFIX=os.path.join(state, "prefix"), WINEARCH="win32",
                WINEDEBUG="-all", MESA_GL_VERSION_OVERRIDE="4.6", MESA_GLSL_VERSION_OVERRIDE="460",
                LIBGL_ALWAYS_SOFTWARE="1")
+    # llvmpipe held to the code every x86-64 CPU runs, as the runner holds it (its
+    # backend.cpp): what the exe draws then does not depend on this machine's FMA or AVX2.
+    if "GALLIUM_OVERRIDE_CPU_CAPS" not in env:
+        env.update(GALLIUM_OVERRIDE_CPU_CAPS="sse4.1", LP_NATIVE_VECTOR_WIDTH="128")
     return env
 
 
@@ -47,8 +54,8 @@ def setup(build):
     env = wine_env(build)
     t0 = time.time()
     result = subprocess.run(["wineboot", "-i"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, timeout=300)
-    subprocess.run(["wineserver", "-w"], env=env, timeout=120)
+                            text=True, timeout=test_time.scaled(300))
+    subprocess.run(["wineserver", "-w"], env=env, timeout=test_time.scaled(120))
     if result.returncode != 0:
         sys.exit(f"wineboot failed:\n{result.stdout}")
     print(f"Xvfb on :{number}, Wine prefix ready in {time.time() - t0:.1f} s")

@@ -116,6 +116,16 @@ bool backend_create(Backend backend, std::string& error, bool debug)
     // llvmpipe reports 4.5; the intro asks for 4.6. Respect a value the caller set.
     setenv("MESA_GL_VERSION_OVERRIDE", "4.6", 0);
     setenv("MESA_GLSL_VERSION_OVERRIDE", "460", 0);
+    // llvmpipe compiles shaders for the CPU it runs on: with FMA where the CPU has it, with
+    // AVX-512 or AVX2 and their vector widths, so the same frame differs in the last bits from
+    // one machine to the next (issue 23: up to 10 levels where a threshold flips). Held to
+    // SSE4.1 at 128 bits, which every x86-64 CPU of the last 15 years has, the generated code is
+    // the same everywhere. GALLIUM_OVERRIDE_CPU_CAPS=native (any name Mesa does not know)
+    // renders with the CPU's own features.
+    if (!getenv("GALLIUM_OVERRIDE_CPU_CAPS")) {
+        setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 1);
+        setenv("LP_NATIVE_VECTOR_WIDTH", "128", 0);
+    }
     return backend == Backend::egl ? create_egl(error, debug) : create_osmesa(error);
 }
 

@@ -164,7 +164,8 @@ int command_info(int argc, char** argv)
     printf("\"beats\": [");
     for (int i = 0; i < beat_count; ++i)
         printf("%s{\"name\": \"%s\", \"time\": %.3f}", i ? ", " : "", beats[i].name, beats[i].time);
-    printf("], \"gl_renderer\": \"%s\"}\n", (const char*)gl.GetString(GL_RENDERER));
+    printf("], \"gl_renderer\": \"%s\", \"gl_version\": \"%s\"}\n",
+           (const char*)gl.GetString(GL_RENDERER), (const char*)gl.GetString(GL_VERSION));
     end_session(options);
     return EXIT_OK;
 }
