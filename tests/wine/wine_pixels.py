@@ -34,6 +34,8 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "golden"))
 from wine_fixture import wine_env  # noqa: E402
 import golden  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
 
 # Measured with --survey (README, "Wine pixels"; build of this commit, llvmpipe, Wine 8): 50
 # frames, every 2 s of the timeline plus the beats at 640x360 and six instants at 1920x1080.
@@ -69,17 +71,30 @@ def describe(s):
         s["max_abs"], s["psnr"], s["p999"], 100 * s["share_over_32"], OUTLIER_LEVEL)
 
 
-def capture(env, exe, t, size, bmp):
-    r = subprocess.run(["wine", exe, "/capture", "%.3f" % t, size, bmp], env=env, timeout=300,
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if r.returncode != 0 or not os.path.exists(bmp):
-        print(f"FAIL: {os.path.basename(exe)} /capture {t:.3f} {size} exited {r.returncode}\n{r.stdout}")
-        return False
-    return True
+def capture(env, exe, shots):
+    """`exe /capture T WxH FILE.bmp ...` for every (t, size, bmp) of shots in one start: one
+    precalc and one song for all of them. Returns the set of bmps written."""
+    args = []
+    for t, size, bmp in shots:
+        args += ["%.3f" % t, size, bmp]
+    # (a start costs ~15 s idle under Wine, each instant ~2 s at 640x360 and ~6 s at 1080p)
+    limit = test_time.scaled(120 + 30 * len(shots))
+    try:
+        r = subprocess.run(["wine", exe, "/capture", *args], env=env, timeout=limit,
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    except subprocess.TimeoutExpired:
+        print(f"FAIL: {os.path.basename(exe)} /capture of {len(shots)} instants still running after {limit:.0f} s")
+        return set()
+    written = {bmp for _, _, bmp in shots if os.path.exists(bmp)}
+    if r.returncode != 0 or len(written) != len(shots):
+        print(f"FAIL: {os.path.basename(exe)} /capture of {len(shots)} instants exited {r.returncode}, "
+              f"{len(written)} written\n{r.stdout}")
+    return written if r.returncode == 0 else set()
 
 
 def beats(runner):
-    r = subprocess.run([runner, "info"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
+    r = subprocess.run([runner, "info"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       timeout=test_time.scaled(120))
     if r.returncode != 0:
         sys.exit(f"FAIL: {runner} info exited {r.returncode}: {r.stderr.strip()}")
     info = json.loads(r.stdout)
@@ -95,7 +110,8 @@ def references(runner, instants, out):
         command = [runner, "render", "--size", size, "--out", folder]
         for t in times:
             command += ["--time", "%.3f" % t]
-        r = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=600)
+        r = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                           timeout=test_time.scaled(120 + 10 * len(times)))
         if r.returncode != 0:
             sys.exit(f"FAIL: {' '.join(command)} exited {r.returncode}: {r.stderr.strip()}")
         for t, path in zip(times, r.stdout.split()):
@@ -142,9 +158,11 @@ def compare_all(build, exe, args, survey):
     frames = references(runner, [(t, s) for t, s, _ in unique] + [(t, s) for s, t in shifted.items()], out)
     env = wine_env(build)
     failures, rows = 0, []
+    bmps = {(t, s): os.path.join(out, f"capture_{s}_{t:.3f}.bmp") for t, s, _ in unique}
+    written = capture(env, exe, [(t, s, bmps[(t, s)]) for t, s, _ in unique])
     for t, s, name in unique:
-        bmp = os.path.join(out, f"capture_{s}_{t:.3f}.bmp")
-        if not capture(env, exe, t, s, bmp):
+        bmp = bmps[(t, s)]
+        if bmp not in written:
             failures += 1
             continue
         a, b = frames[(t, s)], golden.load_rgb(bmp)
@@ -178,9 +196,13 @@ def identical(build, packed, unpacked, pairs):
     env = wine_env(build)
     out = tempfile.mkdtemp(prefix="wine-packed-", dir=build)
     failures = 0
+    shots = [(float(t), size, t) for t, size in zip(pairs[0::2], pairs[1::2])]
+    paths = {t: (os.path.join(out, f"packed_{t}.bmp"), os.path.join(out, f"unpacked_{t}.bmp")) for _, _, t in shots}
+    got = (capture(env, packed, [(t, size, paths[name][0]) for t, size, name in shots]) |
+           capture(env, unpacked, [(t, size, paths[name][1]) for t, size, name in shots]))
     for t, size in zip(pairs[0::2], pairs[1::2]):
-        a, b = os.path.join(out, f"packed_{t}.bmp"), os.path.join(out, f"unpacked_{t}.bmp")
-        if not (capture(env, packed, float(t), size, a) and capture(env, unpacked, float(t), size, b)):
+        a, b = paths[t]
+        if a not in got or b not in got:
             failures += 1
             continue
         same = open(a, "rb").read() == open(b, "rb").read()

@@ -218,50 +218,68 @@ static int parse_path(const char* args, char* path)
     return n;
 }
 
-static void capture(const char* args)
+// `/capture T WxH FILE.bmp [T WxH FILE.bmp ...]`: the instants after one precalc (the tests
+// capture a dozen instants per start instead of paying the precalc and the song each time).
+static const char* parse_capture(const char* args, float* time, int* width, int* height, char* path)
 {
-    float time, w, h;
+    float w, h;
     while (*args == ' ') ++args;
-    args = parse_number(args, &time);
+    args = parse_number(args, time);
     while (*args == ' ') ++args;
     args = parse_number(args, &w);
-    if (*args++ != 'x') fail("usage: intro-test.exe /capture T WxH FILE.bmp");
+    if (*args++ != 'x') fail("usage: intro-test.exe /capture T WxH FILE.bmp [T WxH FILE.bmp ...]");
     args = parse_number(args, &h);
-    char path[MAX_PATH];
+    while (*args == ' ') ++args;
     int n = parse_path(args, path);
-    int width = (int)w, height = (int)h;
-    if (!n || width <= 0 || height <= 0 || width > 8192 || height > 8192)
-        fail("usage: intro-test.exe /capture T WxH FILE.bmp");
+    *width = (int)w, *height = (int)h;
+    if (!n || *width <= 0 || *height <= 0 || *width > 8192 || *height > 8192)
+        fail("usage: intro-test.exe /capture T WxH FILE.bmp [T WxH FILE.bmp ...]");
+    args += n + (*args == '"') * 2;
+    while (*args == ' ') ++args;
+    return args;
+}
 
+static void capture(const char* args)
+{
     create_window(true, false);
     create_context();
     if (!intro::init(*SCENES[0], 0, 0)) fail(SHADER_REJECTED);
-    RenderTarget target = gl_render_target(GL_RGBA8, width, height, false);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    Viewport all = {0, 0, width, height};
-    intro::frame(time, all);
-    // BMP rows run bottom-up like GL's, padded to 4 bytes like GL_PACK_ALIGNMENT 4, in BGR.
-    int stride = (width * 3 + 3) & ~3;
-    DWORD pixels = stride * height;
-    unsigned char* image = new unsigned char[54 + pixels];
-    gl.ReadPixels(0, 0, width, height, GL_BGR, GL_UNSIGNED_BYTE, image + 54);
-    BITMAPFILEHEADER* file = (BITMAPFILEHEADER*)image;
-    BITMAPINFOHEADER* info = (BITMAPINFOHEADER*)(image + 14);
-    RtlZeroMemory(image, 54);
-    file->bfType = 'B' | ('M' << 8);
-    file->bfSize = 54 + pixels;
-    file->bfOffBits = 54;
-    info->biSize = sizeof(BITMAPINFOHEADER);
-    info->biWidth = width;
-    info->biHeight = height;
-    info->biPlanes = 1;
-    info->biBitCount = 24;
-    info->biSizeImage = pixels;
-    HANDLE f = CreateFileA(path, GENERIC_WRITE, 0, 0, CREATE_ALWAYS, FILE_ATTRIBUTE_NORMAL, 0);
-    DWORD written = 0;
-    if (f == INVALID_HANDLE_VALUE || !WriteFile(f, image, 54 + pixels, &written, 0))
-        fail("cannot write the capture file");
-    CloseHandle(f);
+    while (*args == ' ') ++args;
+    do {
+        float time;
+        int width, height;
+        char path[MAX_PATH];
+        args = parse_capture(args, &time, &width, &height, path);
+        RenderTarget target = gl_render_target(GL_RGBA8, width, height, false);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+        Viewport all = {0, 0, width, height};
+        intro::frame(time, all);
+        // BMP rows run bottom-up like GL's, padded to 4 bytes like GL_PACK_ALIGNMENT 4, in BGR.
+        int stride = (width * 3 + 3) & ~3;
+        DWORD pixels = stride * height;
+        unsigned char* image = new unsigned char[54 + pixels];
+        gl.ReadPixels(0, 0, width, height, GL_BGR, GL_UNSIGNED_BYTE, image + 54);
+        BITMAPFILEHEADER* file = (BITMAPFILEHEADER*)image;
+        BITMAPINFOHEADER* info = (BITMAPINFOHEADER*)(image + 14);
+        RtlZeroMemory(image, 54);
+        file->bfType = 'B' | ('M' << 8);
+        file->bfSize = 54 + pixels;
+        file->bfOffBits = 54;
+        info->biSize = sizeof(BITMAPINFOHEADER);
+        info->biWidth = width;
+        info->biHeight = height;
+        info->biPlanes = 1;
+        info->biBitCount = 24;
+        info->biSizeImage = pixels;
+        HANDLE f = CreateFileA(path, GENERIC_WRITE, 0, 0, CREATE_ALWAYS, FILE_ATTRIBUTE_NORMAL, 0);
+        DWORD written = 0;
+        if (f == INVALID_HANDLE_VALUE || !WriteFile(f, image, 54 + pixels, &written, 0))
+            fail("cannot write the capture file");
+        CloseHandle(f);
+        delete[] image;
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        gl_render_target_free(target);
+    } while (*args && *args != '/');
     quit(0);
 }
 #endif
