@@ -30,6 +30,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tests", "golden"))
 import golden  # noqa: E402  (the goldens' comparison and tolerance)
+sys.path.insert(0, os.path.join(ROOT, "tools", "lib"))
+import test_time  # noqa: E402  (every wait scaled by the machine's load)
 
 SIZE = "640x360"
 START_DEADLINE = 60.0  # precalc on a loaded 2-core machine
@@ -76,9 +78,9 @@ class Edit:
         while "intro-edit: ready" not in self.stderr():
             if self.proc.poll() is not None:
                 fail(f"intro-edit exited with {self.proc.returncode} before it was ready:\n{self.stderr()}")
-            if time.time() - t0 > START_DEADLINE:
+            if time.time() - t0 > test_time.scaled(START_DEADLINE):
                 self.proc.kill()
-                fail(f"intro-edit was not ready within {START_DEADLINE} s")
+                fail(f"intro-edit was not ready within {test_time.scaled(START_DEADLINE):.0f} s")
             time.sleep(0.2)
         r = subprocess.run(["xdotool", "search", "--name", "^intro-edit$"], env=self.env,
                            stdout=subprocess.PIPE, text=True)
@@ -97,7 +99,7 @@ class Edit:
 
     def shot(self, settle=0.4):
         """A screenshot of the window, after `settle` seconds (a frame or two at ~10 fps)."""
-        time.sleep(settle)
+        time.sleep(test_time.scaled(settle))
         path = tempfile.mktemp(suffix=".png")
         subprocess.run(["import", "-window", self.window, path], env=self.env, check=True)
         image = golden.load_rgb(path)
@@ -110,19 +112,13 @@ class Edit:
 
     def expect_exit(self, code, timeout, what):
         try:
-            got = self.proc.wait(timeout=timeout)
+            got = self.proc.wait(timeout=test_time.scaled(timeout))
         except subprocess.TimeoutExpired:
             self.proc.kill()
-            fail(f"{what}: intro-edit did not exit within {timeout} s")
+            fail(f"{what}: intro-edit did not exit within {test_time.scaled(timeout):.0f} s")
         print(f"{what}: exit code {got}")
         if got != code:
             fail(f"{what}: exit code {got}, want {code}\n{self.stderr()}")
-
-
-def tolerance():
-    """The strictest tolerance of the intro's golden rows at SIZE."""
-    rows = [r for r in golden.read_manifest() if r.scene == "intro" and r.size == SIZE]
-    return min(r.max_abs for r in rows), max(r.min_psnr for r in rows)
 
 
 def keys(build):
@@ -131,23 +127,22 @@ def keys(build):
                     "--out", out], check=True, stdout=subprocess.DEVNULL)
     reference = golden.load_rgb(os.path.join(out, f"intro_egl_{SIZE}_3.000.png"))
     shutil.rmtree(out)
-    max_abs, min_psnr = tolerance()
     with Display() as display:
         edit = Edit(build, display, "--paused", "--time", "40")
         edit.keys("Tab", "End", "Home", "Right", "Right", "Right")
         image = edit.shot(1.0)
-        d, psnr = golden.difference(image, reference)
-        print(f"after End Home Right x3 against intro-headless --time 3: max abs {d}, PSNR {psnr:.2f} dB "
-              f"(tolerance: max abs {max_abs}, PSNR >= {min_psnr})")
-        if not golden.within(max_abs, min_psnr, d, psnr):
+        s = golden.frame_stats(image, reference)
+        print(f"after End Home Right x3 against intro-headless --time 3: {golden.describe(s)} "
+              f"(the golden tolerance: {golden.describe_tolerance()})")
+        if not golden.within_tolerance(s):
             Image.fromarray(image.astype(np.uint8)).save("edit_keys_window.png")
             fail("the window does not show the instant 3 s (edit_keys_window.png)")
         # The comparison can tell instants apart: one more second does not pass as 3 s.
         edit.keys("Right")
         later = edit.shot(1.0)
-        d1, psnr1 = golden.difference(later, reference)
-        print(f"one more Right (4 s): max abs {d1}, PSNR {psnr1:.2f} dB against 3 s")
-        if golden.within(max_abs, min_psnr, d1, psnr1):
+        s1 = golden.frame_stats(later, reference)
+        print(f"one more Right (4 s): {golden.describe(s1)} against 3 s")
+        if golden.within_tolerance(s1):
             fail("4 s looks like 3 s: the comparison cannot tell instants apart")
         edit.keys("Escape")
         edit.expect_exit(0, 3, "Escape")
@@ -187,8 +182,8 @@ def shader(build):
         write(original[:closing] + f"    {output.group(1)}.r = 1.0;\n" + original[closing:])
         t0 = time.time()
         while edit.stderr().count("was on screen") == shown_before:
-            if time.time() - t0 > 5:
-                fail(f"no frame with the changed post.frag within 5 s\n{edit.stderr()}")
+            if time.time() - t0 > test_time.scaled(5):
+                fail(f"no frame with the changed post.frag within {test_time.scaled(5):.0f} s\n{edit.stderr()}")
             time.sleep(0.02)
         seen = time.time() - t0
         said = re.findall(r"was on screen (\d+) ms after the save", edit.stderr())[-1]
@@ -196,8 +191,9 @@ def shader(build):
         print(f"the changed colour was on screen {said} ms after the save (by the program's clock), "
               f"seen by the test {seen:.2f} s after its write; red channel mean "
               f"{before[..., 0].mean():.0f} -> {red[..., 0].mean():.0f}")
-        if seen > 1.0 or int(said) > 1000:
-            fail("the changed post.frag took more than 1 s to show")
+        # (1 s on an idle machine; a busy one stretches every frame of llvmpipe)
+        if seen > test_time.scaled(1.0) or int(said) > 1000 * test_time.scaled(1.0):
+            fail(f"the changed post.frag took more than {test_time.scaled(1.0):.1f} s to show")
         if np.abs(red - before).max() <= 64 or red[..., 0].mean() < 250:
             fail("the screenshot after the reload does not show the changed colour")
         # A syntax error on line 3: the process runs on, the frame stays the last good one.
@@ -205,8 +201,8 @@ def shader(build):
         write("\n".join(lines[:2] + ["this is not glsl;"] + lines[2:]))
         t0 = time.time()
         while f"post.frag:3:" not in edit.stderr():
-            if time.time() - t0 > 3:
-                fail(f"stderr does not name post.frag:3 within 3 s:\n{edit.stderr()}")
+            if time.time() - t0 > test_time.scaled(3):
+                fail(f"stderr does not name post.frag:3 within {test_time.scaled(3):.0f} s:\n{edit.stderr()}")
             time.sleep(0.1)
         edit.alive("after the syntax error")
         message = [l for l in edit.stderr().splitlines() if "post.frag:3:" in l][0]
@@ -221,8 +217,8 @@ def shader(build):
         write(original)
         t0 = time.time()
         while edit.stderr().count("was on screen") == shown_before:
-            if time.time() - t0 > 5:
-                fail(f"no frame with the fixed post.frag within 5 s\n{edit.stderr()}")
+            if time.time() - t0 > test_time.scaled(5):
+                fail(f"no frame with the fixed post.frag within {test_time.scaled(5):.0f} s\n{edit.stderr()}")
             time.sleep(0.02)
         print(f"the fix was on screen {time.time() - t0:.2f} s after the save")
         back = edit.shot(0)
@@ -281,8 +277,8 @@ def wait_for(edit, text, timeout):
     t0 = time.time()
     while text not in edit.stderr():
         edit.alive(f"waiting for {text!r}")
-        if time.time() - t0 > timeout:
-            fail(f"stderr does not say {text!r} within {timeout} s:\n{edit.stderr()}")
+        if time.time() - t0 > test_time.scaled(timeout):
+            fail(f"stderr does not say {text!r} within {test_time.scaled(timeout):.0f} s:\n{edit.stderr()}")
         time.sleep(0.2)
 
 
@@ -310,12 +306,10 @@ def story(build):
                     "--time", "14", "--out", out], check=True, stdout=subprocess.DEVNULL)
     at = {t: golden.load_rgb(os.path.join(out, f"intro_egl_{SIZE}_{t}.000.png")) for t in (11, 14)}
     shutil.rmtree(out)
-    max_abs, min_psnr = tolerance()
-
     def shows(image, t):
-        d, psnr = golden.difference(image, at[t])
-        print(f"  against {t} s: max abs {d}, PSNR {psnr:.2f} dB")
-        return golden.within(max_abs, min_psnr, d, psnr)
+        s = golden.frame_stats(image, at[t])
+        print(f"  against {t} s: {golden.describe(s)}")
+        return golden.within_tolerance(s)
 
     with Display() as display:
         edit = Edit(build, display, "--story", text, "--paused", "--time", "10")
@@ -351,7 +345,8 @@ def story(build):
 def cli(build):
     missing = os.path.join(tempfile.gettempdir(), "no-such-shaders-folder")
     r = subprocess.run([os.path.join(build, "intro-edit"), "--shaders", missing],
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=20)
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       timeout=test_time.scaled(20))
     print(f"exit {r.returncode}: {r.stderr.strip()}")
     if r.returncode != 2:
         fail(f"a missing --shaders folder exits {r.returncode}, want 2")

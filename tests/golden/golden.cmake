@@ -4,12 +4,27 @@ foreach(backend egl osmesa)
         --runner ${RUNNER} --backend ${backend} --out ${CMAKE_BINARY_DIR}/golden-${backend})
 endforeach()
 # The minifier changes no frame: the runner built with the compo exe's minified shaders renders
-# pixels identical to the hash record of the readable build.
+# pixels identical to the hash record of the readable build (or, on a renderer the record does
+# not know, to the readable build's frames rendered here).
 foreach(backend egl osmesa)
     add_test(NAME golden_minified_shaders_${backend} COMMAND ${HOST_PYTHON} ${T}/golden/golden.py check
-        --exact --runner ${CMAKE_BINARY_DIR}/intro-headless-minified --backend ${backend}
+        --exact-as ${RUNNER} --runner ${CMAKE_BINARY_DIR}/intro-headless-minified --backend ${backend}
         --out ${CMAKE_BINARY_DIR}/golden-minified-${backend})
 endforeach()
 add_test(NAME golden_backends_agree COMMAND ${HOST_PYTHON} ${T}/golden/golden.py backends
     --runner ${RUNNER} --out ${CMAKE_BINARY_DIR}/golden-backends)
 add_test(NAME golden_harness_goes_red COMMAND ${HOST_PYTHON} ${T}/golden/golden.py selftest)
+# The native binaries take their float maths from src/platform/native/portable_math.cpp, none
+# from glibc's CPU-dependent versions (issue 23).
+add_test(NAME golden_portable_maths COMMAND ${HOST_PYTHON} ${T}/golden/portable_maths.py
+    ${RUNNER} ${CMAKE_BINARY_DIR}/intro-headless-minified ${CMAKE_BINARY_DIR}/intro-edit
+    --tests ${CMAKE_BINARY_DIR}/tests/unit-tests ${CMAKE_BINARY_DIR}/tests/audio-tests)
+# The goldens under emulated CPUs (glibc without FMA/AVX2, llvmpipe with the CPU's own FMA/AVX2
+# at 256 bits, SSE4.1 at 256 bits, and one frame under qemu-user as a Nehalem, which has no AVX):
+# each within the tolerance, and the hash record kept wherever llvmpipe is held to SSE4.1.
+add_test(NAME golden_cpu_variants COMMAND ${HOST_PYTHON} ${T}/golden/golden.py variants
+    --runner ${RUNNER} --out ${CMAKE_BINARY_DIR}/golden-variants --qemu-cpu Nehalem)
+# (limits for "hung" on an idle 2-core machine, 4x and more its idle cost; scaled by the load)
+set_tests_properties(golden_egl golden_osmesa golden_minified_shaders_egl golden_minified_shaders_osmesa
+    golden_backends_agree PROPERTIES TIMEOUT 600)
+set_tests_properties(golden_cpu_variants PROPERTIES TIMEOUT 1800)

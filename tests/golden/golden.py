@@ -1,20 +1,32 @@
 #!/usr/bin/python3
 """Golden frames: render every row of manifest.txt headlessly and compare with tests/golden/.
 
-  golden.py check  --runner R --backend egl|osmesa --out DIR [--exact]
-                                                               each frame vs its golden + hash record
-  golden.py backends --runner R --out DIR                      EGL and OSMesa agree with each other
-  golden.py regen  --runner R                                  the one explicit command that rewrites
-                                                               goldens and hashes (commit says why)
-  golden.py selftest                                           proves the comparison goes red
-  golden.py compare A.png B.png [--max-abs N --min-psnr DB]    one pair, for other tests
+  golden.py check  --runner R --backend egl|osmesa --out DIR [--exact-as REFERENCE_RUNNER]
+                         each frame vs its golden (TOLERANCE) and vs the hash record of this
+                         renderer; --exact-as: pixels must equal the hash record, or where this
+                         renderer has none, the frames REFERENCE_RUNNER renders here
+  golden.py backends --runner R --out DIR      EGL and OSMesa agree with each other
+  golden.py variants --runner R --out DIR [--qemu-cpu MODEL]
+                         the goldens under emulated CPUs (VARIANTS): each within TOLERANCE,
+                         and the hash record kept wherever the renderer is the recorded one
+  golden.py regen  --runner R                  the one explicit command that rewrites goldens
+                                               and hashes (commit says why)
+  golden.py record-hashes --runner R           adds this renderer's hashes (frames must pass)
+  golden.py selftest                           proves the comparison goes red
+  golden.py compare A.png B.png [--diff D.png] one pair, for other tests
 
 Goldens are backend independent (one PNG per row, rendered through EGL); both back ends must
-match it. hashes.txt records the SHA-256 of each frame's pixels per back end: a mismatch inside
-the tolerance is a warning (Mesa changed rounding, say), outside it the test fails anyway.
+match it within TOLERANCE. The frames do not depend on the CPU: the runner's float maths are
+its own (src/platform/native/portable_math.cpp) and it holds llvmpipe's code to SSE4.1 at 128
+bits (src/platform/headless/backend.cpp), so two x86-64 machines with the same Mesa render the
+same bits. hashes.txt records the SHA-256 of each frame's pixels per back end under the key of
+what can change them: Mesa's GL_VERSION, its GL_RENDERER (LLVM version, vector width) and the
+CPU features llvmpipe was held to. A mismatch under a recorded key fails; a key with no record
+is one note line.
 """
 import argparse
 import hashlib
+import json
 import os
 import subprocess
 import sys
@@ -25,12 +37,43 @@ from PIL import Image
 HERE = os.path.dirname(os.path.abspath(__file__))
 MANIFEST = os.path.join(HERE, "manifest.txt")
 HASHES = os.path.join(HERE, "hashes.txt")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "lib"))
+import test_time  # noqa: E402
+
+# What a regression is, measured by `golden.py variants` and by goldens rendered on another
+# machine (issue 23; 19 rows at 640x360, Mesa 22.3.6):
+#   the committed goldens of 42bd9e1 (recorded on another CPU, llvmpipe unpinned, glibc's
+#   libm) against this AMD EPYC's frames: PSNR 56.5 dB worst (intro 34 s), p99.9 2 levels,
+#   up to 30 % of the pixels off by 1, max abs 31 (one pixel FXAA blurred on one CPU and not
+#   on the other), largest blob of pixels off by more than BLOB_LEVEL: 2 pixels;
+#   llvmpipe with the CPU's own FMA/AVX2 at 256 bits against SSE4.1 at 128: PSNR 69.6 dB
+#   worst, p99.9 1, max abs 10, largest blob 2; glibc's non-FMA/AVX2 libm: identical frames.
+# Bounds: PSNR 50 dB (4.5 times the worst error energy), p99.9 at most 6 levels (3 times the
+# worst), no blob over 24 pixels (12 times): a flipped edge pixel passes, while a shifted frame
+# time, a missing pass, a glyph or a patch that changed, or a global shift of 1 level (PSNR
+# 48.1 dB) fails. max abs bounds nothing (one flipped pixel can be off by 30) and is printed.
+TOLERANCE = {"min_psnr": 50.0, "max_p999": 6, "max_blob": 24}
+BLOB_LEVEL = 4  # a pixel belongs to a blob when a channel differs by more than this
+
+# CPUs emulated on this machine (golden.py variants). The runner holds llvmpipe to SSE4.1 by
+# itself; GALLIUM_OVERRIDE_CPU_CAPS=native (a name Mesa does not know) lets llvmpipe use what
+# the CPU has, as an unpinned runner or the exe under Wine would. glibc 2.36's tunable names
+# (sysdeps/x86/cpu-tunables.c): AVX, AVX2, FMA, FMA4; a leading '-' turns one off for the ifunc
+# choice of libm, string and memory functions.
+NO_FMA_AVX2 = "glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX"
+VARIANTS = [
+    ("default", {}),
+    ("glibc-no-fma-avx2", {"GLIBC_TUNABLES": NO_FMA_AVX2}),
+    ("llvmpipe-native", {"GALLIUM_OVERRIDE_CPU_CAPS": "native"}),
+    ("llvmpipe-sse4.1-256", {"GALLIUM_OVERRIDE_CPU_CAPS": "sse4.1", "LP_NATIVE_VECTOR_WIDTH": "256"}),
+    ("native-and-glibc-no-fma", {"GALLIUM_OVERRIDE_CPU_CAPS": "native", "GLIBC_TUNABLES": NO_FMA_AVX2}),
+]
+PINNED_CAPS = "sse4.1"  # what the runner sets when GALLIUM_OVERRIDE_CPU_CAPS is unset
 
 
 class Row:
-    def __init__(self, scene, time, size, max_abs, min_psnr, line):
-        self.scene, self.time, self.size = scene, float(time), size
-        self.max_abs, self.min_psnr, self.line = int(max_abs), float(min_psnr), line
+    def __init__(self, scene, time, size, line):
+        self.scene, self.time, self.size, self.line = scene, float(time), size, line
 
     @property
     def golden_name(self):
@@ -48,8 +91,8 @@ def read_manifest(path=MANIFEST):
             if not text:
                 continue
             fields = text.split()
-            if len(fields) != 5:
-                sys.exit(f"{path}:{number}: want 'scene time WxH max_abs min_psnr', got {text!r}")
+            if len(fields) != 3:
+                sys.exit(f"{path}:{number}: want 'scene time WxH', got {text!r}")
             rows.append(Row(*fields, line=number))
     return rows
 
@@ -66,14 +109,58 @@ def difference(a, b):
     """(max abs difference, PSNR in dB) of two same-sized RGB arrays."""
     if a.shape != b.shape:
         return 255, 0.0
-    d = np.abs(a - b)
+    d = np.abs(a.astype(np.int16) - b.astype(np.int16))
     mse = float(np.mean(d.astype(np.float64) ** 2))
     psnr = float("inf") if mse == 0 else 10 * np.log10(255.0 ** 2 / mse)
     return int(d.max()), psnr
 
 
-def within(row_max_abs, row_min_psnr, max_abs, psnr):
-    return max_abs <= row_max_abs and psnr >= row_min_psnr
+def largest_blob(mask):
+    """Pixels in the largest 8-connected group of True in a 2-D mask."""
+    h, w = mask.shape
+    seen = np.zeros(mask.shape, dtype=bool)
+    best = 0
+    for y0, x0 in zip(*np.nonzero(mask)):
+        if seen[y0, x0]:
+            continue
+        seen[y0, x0] = True
+        stack, count = [(y0, x0)], 0
+        while stack:
+            y, x = stack.pop()
+            count += 1
+            for yy in (y - 1, y, y + 1):
+                for xx in (x - 1, x, x + 1):
+                    if 0 <= yy < h and 0 <= xx < w and mask[yy, xx] and not seen[yy, xx]:
+                        seen[yy, xx] = True
+                        stack.append((yy, xx))
+        best = max(best, count)
+    return best
+
+
+def frame_stats(a, b):
+    """What one frame's difference looks like: max abs, PSNR, 99.9th percentile, largest blob,
+    share of pixels changed at all."""
+    if a.shape != b.shape:
+        return {"max_abs": 255, "psnr": 0.0, "p999": 255, "blob": a.shape[0] * a.shape[1], "changed": 1.0}
+    d = np.abs(a.astype(np.int16) - b.astype(np.int16))
+    max_abs, psnr = difference(a, b)
+    per_pixel = d.max(axis=2)
+    return {"max_abs": max_abs, "psnr": psnr, "p999": int(np.percentile(d, 99.9)),
+            "blob": largest_blob(per_pixel > BLOB_LEVEL), "changed": float(np.mean(per_pixel > 0))}
+
+
+def within_tolerance(s, tolerance=TOLERANCE):
+    return (s["psnr"] >= tolerance["min_psnr"] and s["p999"] <= tolerance["max_p999"]
+            and s["blob"] <= tolerance["max_blob"])
+
+
+def describe(s):
+    return (f"PSNR {s['psnr']:6.2f} dB, p99.9 {s['p999']}, blob {s['blob']} px, "
+            f"max abs {s['max_abs']}, {100 * s['changed']:.2f} % changed")
+
+
+def describe_tolerance(t=TOLERANCE):
+    return f"PSNR >= {t['min_psnr']}, p99.9 <= {t['max_p999']}, blob <= {t['max_blob']} px"
 
 
 def write_diff(a, b, path):
@@ -84,68 +171,139 @@ def write_diff(a, b, path):
     Image.fromarray(scaled, "L").save(path)
 
 
-def render(runner, backend, rows, out):
+def render(runner, backend, rows, out, env=None, wrapper=()):
     """One runner process per (scene, size): precalc once, all instants."""
     os.makedirs(out, exist_ok=True)
     groups = {}
     for r in rows:
         groups.setdefault((r.scene, r.size), []).append(r)
     for (scene, size), group in groups.items():
-        cmd = [runner, "render", "--backend", backend, "--scene", scene, "--size", size, "--out", out,
-               "--gl-debug"]  # a GL error or performance warning fails the frame
+        cmd = [*wrapper, runner, "render", "--backend", backend, "--scene", scene, "--size", size,
+               "--out", out, "--gl-debug"]  # a GL error or performance warning fails the frame
         for r in group:
             cmd += ["--time", f"{r.time:.3f}"]
-        result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            result = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                    env=env, timeout=test_time.scaled(120 * (20 if wrapper else 1)))
+        except subprocess.TimeoutExpired:
+            sys.exit(f"render hung ({' '.join(cmd)}): still running after its time limit")
         if result.returncode != 0:
             sys.exit(f"render failed ({' '.join(cmd)}):\n{result.stderr}")
 
 
+# ---- the hash record, keyed by what changes the pixels ------------------------------------------
+
+def renderer_key(runner, env=None):
+    """'GL_VERSION | GL_RENDERER | cpu CAPS' of the renderer the runner gets under env."""
+    env = dict(os.environ if env is None else env)
+    r = subprocess.run([runner, "info", "--scene", "shadow"], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, text=True, env=env, timeout=test_time.scaled(120))
+    if r.returncode != 0:
+        sys.exit(f"{runner} info failed: {r.stderr.strip()}")
+    info = json.loads(r.stdout)
+    caps = env.get("GALLIUM_OVERRIDE_CPU_CAPS", PINNED_CAPS)
+    return f"{info['gl_version']} | {info['gl_renderer']} | cpu {caps}"
+
+
 def read_hashes():
-    hashes = {}
+    """{key: {(golden name, backend): digest}}; a line 'key: K' starts K's section."""
+    record, key = {}, None
     if os.path.exists(HASHES):
         with open(HASHES) as f:
             for line in f:
-                if line.strip() and not line.startswith("#"):
+                if line.startswith("key: "):
+                    key = line[5:].strip()
+                    record.setdefault(key, {})
+                elif line.strip() and not line.startswith("#"):
                     name, backend, digest = line.split()
-                    hashes[(name, backend)] = digest
-    return hashes
+                    record.setdefault(key, {})[(name, backend)] = digest
+    return record
 
 
-def check(args):
-    rows = read_manifest()
-    render(args.runner, args.backend, rows, args.out)
-    hashes = read_hashes()
-    failures = warnings = 0
+def write_hashes(record):
+    lines = ["# SHA-256 of each golden frame's RGB pixels, per back end, under the key of what changes\n",
+             "# them (GL_VERSION | GL_RENDERER | the CPU features llvmpipe is held to). Written by\n",
+             "# golden.py regen (which keeps only its own key) and golden.py record-hashes.\n"]
+    for key in sorted(record, key=str):
+        lines.append(f"key: {key}\n")
+        for (name, backend), digest in sorted(record[key].items()):
+            lines.append(f"{name} {backend} {digest}\n")
+    with open(HASHES, "w") as f:
+        f.writelines(lines)
+
+
+def hashes_of(rows, out, backends):
+    return {(r.golden_name, b): pixel_hash(os.path.join(out, r.render_name(b))) for r in rows for b in backends}
+
+
+def compare_with_goldens(rows, out, backend, label):
+    """Prints one line per frame; returns (failures, worst stats)."""
+    failures, worst = 0, None
     for r in rows:
         golden = os.path.join(HERE, r.golden_name)
-        frame = os.path.join(args.out, r.render_name(args.backend))
+        frame = os.path.join(out, r.render_name(backend))
         if not os.path.exists(golden):
             print(f"FAIL {r.golden_name}: no golden (manifest line {r.line}); run golden.py regen")
             failures += 1
             continue
         a, b = load_rgb(golden), load_rgb(frame)
-        max_abs, psnr = difference(a, b)
-        ok = within(r.max_abs, r.min_psnr, max_abs, psnr)
-        print(f"{'ok  ' if ok else 'FAIL'} {r.render_name(args.backend)}: max abs diff {max_abs}, "
-              f"PSNR {psnr:.2f} dB (tolerance: max abs {r.max_abs}, PSNR >= {r.min_psnr})")
+        s = frame_stats(a, b)
+        ok = within_tolerance(s)
+        print(f"{'ok  ' if ok else 'FAIL'} {label}{r.render_name(backend)}: {describe(s)}")
         if not ok:
             diff = frame.replace(".png", "_diff.png")
             write_diff(a, b, diff)
-            print(f"     diff image: {diff}")
+            print(f"     tolerance: {describe_tolerance()}; diff image: {diff}")
             failures += 1
-            continue
-        recorded = hashes.get((r.golden_name, args.backend))
-        actual = pixel_hash(frame)
-        if recorded != actual and args.exact:
+        worst = s if worst is None else {
+            "psnr": min(worst["psnr"], s["psnr"]), "p999": max(worst["p999"], s["p999"]),
+            "blob": max(worst["blob"], s["blob"]), "max_abs": max(worst["max_abs"], s["max_abs"]),
+            "changed": max(worst["changed"], s["changed"])}
+    return failures, worst
+
+
+def compare_with_record(rows, out, backend, key, label=""):
+    """Exact pixels under a recorded key: (failures, None); an unknown key: (0, note line)."""
+    recorded = read_hashes().get(key)
+    if recorded is None:
+        return 0, (f"note {label}frame hashes: none recorded for '{key}' (another Mesa or CPU "
+                   f"class); add them with golden.py record-hashes once the frames pass")
+    failures = 0
+    for r in rows:
+        want = recorded.get((r.golden_name, backend))
+        got = pixel_hash(os.path.join(out, r.render_name(backend)))
+        if want != got:
             failures += 1
-            print(f"FAIL {r.render_name(args.backend)}: --exact: pixels differ from the hash record "
-                  f"({(recorded or 'none')[:12]} recorded, {actual[:12]} now)")
-        elif recorded != actual:
-            warnings += 1
-            print(f"WARN {r.render_name(args.backend)}: pixels differ from the hash record "
-                  f"({(recorded or 'none')[:12]} recorded, {actual[:12]} now) but within tolerance; "
-                  f"refresh with: tests/golden/golden.py regen --runner build/intro-headless")
-    print(f"golden {args.backend}: {len(rows) - failures} of {len(rows)} frames match, {warnings} hash warnings")
+            print(f"FAIL {label}{r.render_name(backend)}: pixels differ from the hash record of this "
+                  f"renderer ({(want or 'none')[:12]} recorded, {got[:12]} now): the same Mesa on the "
+                  f"same CPU class renders the same bits, so the picture changed; if meant, "
+                  f"tests/golden/golden.py regen --runner build/intro-headless")
+    return failures, None
+
+
+def check(args):
+    rows = read_manifest()
+    render(args.runner, args.backend, rows, args.out)
+    failures, _ = compare_with_goldens(rows, args.out, args.backend, "")
+    key = renderer_key(args.runner)
+    hash_failures, note = compare_with_record(rows, args.out, args.backend, key)
+    failures += hash_failures
+    if note and args.exact_as:
+        # No record for this renderer: the exact reference is the reference runner's render.
+        reference = args.out + "-reference"
+        render(args.exact_as, args.backend, rows, reference)
+        for r in rows:
+            a = load_rgb(os.path.join(reference, r.render_name(args.backend)))
+            b = load_rgb(os.path.join(args.out, r.render_name(args.backend)))
+            if not np.array_equal(a, b):
+                failures += 1
+                print(f"FAIL {r.render_name(args.backend)}: differs from {args.exact_as}'s frame "
+                      f"({describe(frame_stats(a, b))})")
+        note += f"; compared exactly with {os.path.basename(args.exact_as)}'s frames instead"
+    if note:
+        print(note)
+    print(f"golden {args.backend}: {len(rows) - failures} of {len(rows)} frames match"
+          + ("" if note else ", hash record kept"))
     return 1 if failures else 0
 
 
@@ -157,12 +315,50 @@ def backends(args):
     for r in rows:
         a = load_rgb(os.path.join(args.out, r.render_name("egl")))
         b = load_rgb(os.path.join(args.out, r.render_name("osmesa")))
-        max_abs, psnr = difference(a, b)
-        ok = within(r.max_abs, r.min_psnr, max_abs, psnr)
-        print(f"{'ok  ' if ok else 'FAIL'} {r.scene} {r.size} t={r.time:.3f}: EGL vs OSMesa max abs "
-              f"diff {max_abs}, PSNR {psnr:.2f} dB")
+        s = frame_stats(a, b)
+        ok = within_tolerance(s)
+        print(f"{'ok  ' if ok else 'FAIL'} {r.scene} {r.size} t={r.time:.3f}: EGL vs OSMesa {describe(s)}")
         failures += not ok
     return 1 if failures else 0
+
+
+def variants(args):
+    """The goldens under each emulated CPU: within TOLERANCE, and bit-exact to the record under
+    a recorded key (the hash record may not warn on a correct build under any of them)."""
+    rows = read_manifest()
+    runs = [(name, extra, ()) for name, extra in VARIANTS]
+    if args.qemu_cpu:
+        qemu = "qemu-x86_64"
+        if subprocess.run(["sh", "-c", f"command -v {qemu}"], stdout=subprocess.DEVNULL).returncode:
+            sys.exit(f"FAIL: --qemu-cpu {args.qemu_cpu}: {qemu} not found (Debian's qemu-user)")
+        runs.append((f"qemu-{args.qemu_cpu}", {}, (qemu, "-cpu", args.qemu_cpu)))
+    failures, summary = 0, []
+    for name, extra, wrapper in runs:
+        env = dict(os.environ, **extra)
+        chosen = [r for r in rows if not wrapper or (r.scene, r.time) in QEMU_ROWS]
+        out = os.path.join(args.out, name)
+        render(args.runner, "egl", chosen, out, env=env, wrapper=wrapper)
+        bad, worst = compare_with_goldens(chosen, out, "egl", f"[{name}] ")
+        key = renderer_key(args.runner, env) if not wrapper else None
+        if wrapper:
+            # qemu's own CPU model: llvmpipe held to SSE4.1 as everywhere, so the default key's
+            # hashes apply (renderer_key itself would take minutes under emulation).
+            key = renderer_key(args.runner)
+        hash_bad, note = compare_with_record(chosen, out, "egl", key, f"[{name}] ")
+        failures += bad + hash_bad
+        summary.append(f"{name:26s} {len(chosen):2d} frames, worst {describe(worst)}; hashes: "
+                       + ("no record for this renderer (note)" if note else
+                          "all equal to the record" if not hash_bad else f"{hash_bad} differ"))
+        if note:
+            print(note)
+    print("variants (against the committed goldens):")
+    for line in summary:
+        print("  " + line)
+    return 1 if failures else 0
+
+
+# The frames a qemu-user run renders (minutes each under emulation): the robot up close.
+QEMU_ROWS = {("robot", 0.0)}
 
 
 def regen(args):
@@ -170,51 +366,78 @@ def regen(args):
     out = os.path.join(os.path.dirname(os.path.abspath(args.runner)), "golden-regen")
     render(args.runner, "egl", rows, out)
     render(args.runner, "osmesa", rows, out)
-    lines = ["# SHA-256 of each golden frame's RGB pixels, per back end. Written by golden.py regen.\n"]
     keep = set()
     for r in rows:
         src = os.path.join(out, r.render_name("egl"))
         dst = os.path.join(HERE, r.golden_name)
         Image.open(src).save(dst, optimize=True)
         keep.add(r.golden_name)
-        for backend in ("egl", "osmesa"):
-            lines.append(f"{r.golden_name} {backend} {pixel_hash(os.path.join(out, r.render_name(backend)))}\n")
         print(f"wrote {os.path.relpath(dst)}")
     for name in os.listdir(HERE):
         if name.endswith(".png") and name not in keep:
             os.remove(os.path.join(HERE, name))
             print(f"removed stale {name}")
-    with open(HASHES, "w") as f:
-        f.writelines(lines)
+    write_hashes({renderer_key(args.runner): hashes_of(rows, out, ("egl", "osmesa"))})
+    return 0
+
+
+def record_hashes(args):
+    """This renderer's hashes beside the others', once its frames pass against the goldens."""
+    rows = read_manifest()
+    out = os.path.join(os.path.dirname(os.path.abspath(args.runner)), "golden-record")
+    failures = 0
+    for backend in ("egl", "osmesa"):
+        render(args.runner, backend, rows, out)
+        failures += compare_with_goldens(rows, out, backend, "")[0]
+    if failures:
+        print("record-hashes: frames outside the tolerance; nothing recorded")
+        return 1
+    record = read_hashes()
+    key = renderer_key(args.runner)
+    record[key] = hashes_of(rows, out, ("egl", "osmesa"))
+    write_hashes(record)
+    print(f"recorded {len(rows)} frames x 2 back ends under '{key}'")
     return 0
 
 
 def selftest(args):
-    """The comparison must go red on a changed frame, and green on the same frame."""
+    """The comparison goes red on a changed frame and stays green on a CPU's last-bit flips."""
     rows = read_manifest()
-    golden = os.path.join(HERE, rows[0].golden_name)
-    a = load_rgb(golden)
-    same_max, same_psnr = difference(a, a.copy())
-    assert within(rows[0].max_abs, rows[0].min_psnr, same_max, same_psnr), "identical frames must pass"
-    changed = a.copy()
-    h, w = changed.shape[:2]
-    changed[h // 3: h // 3 + h // 8, w // 3: w // 3 + w // 8] ^= 0x40  # a patch that changed
-    max_abs, psnr = difference(a, changed)
-    red = not within(rows[0].max_abs, rows[0].min_psnr, max_abs, psnr)
-    print(f"changed frame: max abs diff {max_abs}, PSNR {psnr:.2f} dB -> {'red' if red else 'GREEN (bad)'}")
-    brighter = np.clip(a + 3 * rows[0].max_abs, 0, 255)  # a small global shift must go red too
-    max_abs, psnr = difference(a, brighter)
-    red_shift = not within(rows[0].max_abs, rows[0].min_psnr, max_abs, psnr)
-    print(f"shifted frame: max abs diff {max_abs}, PSNR {psnr:.2f} dB -> {'red' if red_shift else 'GREEN (bad)'}")
-    return 0 if red and red_shift else 1
+    a = load_rgb(os.path.join(HERE, rows[0].golden_name))
+    h, w = a.shape[:2]
+    cases = []
+    cases.append(("identical", a.copy(), True))
+    flips = a.copy()  # what another CPU does: scattered pixels off by 1, a few edge pixels by 30
+    rng = np.random.default_rng(23)
+    ys, xs = rng.integers(0, h, 40000), rng.integers(0, w, 40000)
+    flips[ys, xs] = np.clip(flips[ys, xs] + 1, 0, 255)
+    flips[rng.integers(0, h, 60), rng.integers(0, w, 60)] ^= 0x1f
+    cases.append(("last-bit flips", flips, True))
+    patch = a.copy()
+    patch[h // 3: h // 3 + h // 8, w // 3: w // 3 + w // 8] ^= 0x40  # a region that changed
+    cases.append(("changed patch", patch, False))
+    glyph = a.copy()
+    glyph[h // 2: h // 2 + 12, w // 2: w // 2 + 8] = 255  # a glyph the size of the HUD's
+    cases.append(("one glyph", glyph, False))
+    cases.append(("shift by 1 level", np.clip(a + 1, 0, 255), False))
+    cases.append(("shift by 3 levels", np.clip(a - 3, 0, 255), False))
+    moved = np.roll(a, 1, axis=1)  # the whole picture one pixel over (another frame time, say)
+    cases.append(("moved one pixel", moved, False))
+    ok = True
+    for name, b, want_green in cases:
+        s = frame_stats(a, b)
+        green = within_tolerance(s)
+        good = green == want_green
+        ok &= good
+        print(f"{'ok  ' if good else 'BAD '} {name:18s} {describe(s)} -> {'green' if green else 'red'}")
+    return 0 if ok else 1
 
 
 def compare(args):
     a, b = load_rgb(args.a), load_rgb(args.b)
-    max_abs, psnr = difference(a, b)
-    ok = within(args.max_abs, args.min_psnr, max_abs, psnr)
-    print(f"{'ok' if ok else 'FAIL'}: {args.a} vs {args.b}: max abs diff {max_abs}, PSNR {psnr:.2f} dB "
-          f"(tolerance: max abs {args.max_abs}, PSNR >= {args.min_psnr})")
+    s = frame_stats(a, b)
+    ok = within_tolerance(s)
+    print(f"{'ok' if ok else 'FAIL'}: {args.a} vs {args.b}: {describe(s)} (tolerance: {describe_tolerance()})")
     if not ok and args.diff:
         write_diff(a, b, args.diff)
         print(f"diff image: {args.diff}")
@@ -228,23 +451,28 @@ def main():
     c.add_argument("--runner", required=True)
     c.add_argument("--backend", choices=["egl", "osmesa"], required=True)
     c.add_argument("--out", required=True)
-    c.add_argument("--exact", action="store_true",
-                   help="fail unless every frame's pixels equal the hash record (same renderer, other build)")
+    c.add_argument("--exact-as", metavar="REFERENCE_RUNNER",
+                   help="pixels must equal the hash record, or where this renderer has none, the "
+                        "frames REFERENCE_RUNNER renders (same renderer, other build)")
     b = sub.add_parser("backends")
     b.add_argument("--runner", required=True)
     b.add_argument("--out", required=True)
+    v = sub.add_parser("variants")
+    v.add_argument("--runner", required=True)
+    v.add_argument("--out", required=True)
+    v.add_argument("--qemu-cpu", help="also render QEMU_ROWS under qemu-x86_64 -cpu MODEL")
     r = sub.add_parser("regen")
     r.add_argument("--runner", required=True)
+    h = sub.add_parser("record-hashes")
+    h.add_argument("--runner", required=True)
     sub.add_parser("selftest")
     m = sub.add_parser("compare")
     m.add_argument("a")
     m.add_argument("b")
-    m.add_argument("--max-abs", type=int, default=8)
-    m.add_argument("--min-psnr", type=float, default=35)
     m.add_argument("--diff")
     args = p.parse_args()
-    return {"check": check, "backends": backends, "regen": regen, "selftest": selftest,
-            "compare": compare}[args.command](args)
+    return {"check": check, "backends": backends, "variants": variants, "regen": regen,
+            "record-hashes": record_hashes, "selftest": selftest, "compare": compare}[args.command](args)
 
 
 if __name__ == "__main__":
