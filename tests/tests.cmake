@@ -8,3 +8,6 @@ set(T ${CMAKE_SOURCE_DIR}/tests)
 foreach(area unit shaders exe runner golden wine glslmin pack package pbr direction audio edit fuzz)
     include(${T}/${area}/${area}.cmake)
 endforeach()
+
+# Every TIMEOUT above is scaled by the machine's slowdown when ctest runs (tests/timeouts.cmake).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${T}/timeouts.cmake)

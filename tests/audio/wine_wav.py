@@ -20,6 +20,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "wine"))
 from golden import analyse, load_wav, render  # noqa: E402
 from wine_fixture import wine_env  # noqa: E402
+import test_time  # noqa: E402  (on the path through wine_fixture: limits scaled by the load)
 
 MIN_SNR_DB = 40.0
 RMS_DB = 0.1
@@ -32,7 +33,7 @@ def main():
     native_path = render(runner, out)
     wine_path = os.path.join(out, "exe.wav")
     t0 = time.time()
-    r = subprocess.run(["wine", exe, "/wav", wine_path], env=wine_env(build), timeout=300,
+    r = subprocess.run(["wine", exe, "/wav", wine_path], env=wine_env(build), timeout=test_time.scaled(300),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     took = time.time() - t0
     if r.returncode != 0 or not os.path.exists(wine_path):

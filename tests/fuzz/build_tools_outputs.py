@@ -18,6 +18,8 @@ import subprocess
 import sys
 import tempfile
 import threading
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
 
 source = os.path.abspath(sys.argv[1])
 work = tempfile.mkdtemp(prefix="build-tools-outputs-")
@@ -45,7 +47,7 @@ def run(argv, umask=0o022, file_size=None):
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (file_size, file_size))
     return subprocess.run(argv, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                          timeout=120, preexec_fn=limits)
+                          timeout=test_time.scaled(120), preexec_fn=limits)
 
 
 def leftovers(folder):

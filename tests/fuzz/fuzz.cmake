@@ -6,7 +6,8 @@
 foreach(target pack glslmin runner package)
     add_test(NAME fuzz_${target} COMMAND ${HOST_PYTHON} ${T}/fuzz/fuzz.py ${target}
         --build ${CMAKE_BINARY_DIR})
-    set_tests_properties(fuzz_${target} PROPERTIES TIMEOUT 300)
+    # (fuzz_runner costs 108 s idle: 600 s is over 5x it; scaled by the load, tests/timeouts.cmake)
+    set_tests_properties(fuzz_${target} PROPERTIES TIMEOUT 600)
 endforeach()
 # The harness goes red: stand-in tools that crash, hang, print a traceback, leave a partial file,
 # replace a symlink or change their input must each be caught (and well-behaved ones pass).

@@ -45,6 +45,9 @@ sys.path.insert(0, HERE)
 import fuzz_glsl  # noqa: E402
 import fuzz_pe  # noqa: E402
 
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
+
 SOURCE = os.path.dirname(os.path.dirname(HERE))
 DEFAULT_SEED = 16
 # Cases per target in tools/test: sized so that the four targets together take under two
@@ -988,7 +991,8 @@ def main():
     for k, case in TARGETS[args.target](build, args.seed, count):
         if args.case and k not in args.case:
             continue
-        result, problems = run_case(args.target, case, timeout, args.keep if args.case else None)
+        result, problems = run_case(args.target, case, test_time.scaled(timeout),
+                                     args.keep if args.case else None)
         if args.target == "selftest":  # the verdict must be the one the stand-in deserves
             problems = ([] if bool(problems) == case.broken else
                         ["the harness %s: %s" % ("found nothing" if case.broken else "objected", problems)])

@@ -27,11 +27,15 @@ PACK = os.environ.get("PACK_BIN", os.path.join(ROOT, "build", "pack"))
 FIXTURES = os.environ.get("PACK_FIXTURES", os.path.join(ROOT, "build", "pack_fixtures"))
 sys.path.insert(0, os.path.join(ROOT, "tests", "wine"))
 import wine_fixture  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
 FIXTURE_NAMES = ["fixture", "fixture_big"]
 
 
 def run_pack(*args, timeout=300):
-    return subprocess.run([PACK, *args], capture_output=True, text=True, errors="replace", timeout=timeout)
+    # (a limit for "hung": `pack --search 30` of the exe costs ~60 s idle; scaled by the load)
+    return subprocess.run([PACK, *args], capture_output=True, text=True, errors="replace",
+                          timeout=test_time.scaled(timeout))
 
 
 def fixture(name, ext=".exe"):
@@ -359,7 +363,7 @@ class Hardening(unittest.TestCase):
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
         r = subprocess.run([PACK, self.src, "-o", out, "--fast"], capture_output=True, text=True,
-                           timeout=60, preexec_fn=limit)
+                           timeout=test_time.scaled(60), preexec_fn=limit)
         self.assert_one_line_error(r, r"cannot write")
         with open(out, "rb") as f:
             self.assertEqual(f.read(), b"previous good exe")
@@ -429,7 +433,7 @@ class Hardening(unittest.TestCase):
             with self.subTest(umask=oct(mask)):
                 out = self.path(f"perm{mask:o}.exe")
                 r = subprocess.run([PACK, self.src, "-o", out, "--fast", "--json", out + ".json"],
-                                   capture_output=True, text=True, timeout=60,
+                                   capture_output=True, text=True, timeout=test_time.scaled(60),
                                    preexec_fn=lambda: os.umask(mask))
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assertEqual(stat.S_IMODE(os.stat(out).st_mode), 0o666 & ~mask)
@@ -526,7 +530,7 @@ class WineSession:
             shutil.rmtree(self.build, ignore_errors=True)
 
     def run(self, exe, timeout=120):
-        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=timeout)
+        r = subprocess.run(["wine", exe], env=self.env, capture_output=True, timeout=test_time.scaled(timeout))
         return r.returncode, r.stdout
 
     def run_box(self, exe, timeout=60):
@@ -539,7 +543,7 @@ class WineSession:
             proc = subprocess.Popen(["wine", exe], env=env, stdout=subprocess.DEVNULL, stderr=err)
             try:
                 t0 = time.time()
-                while time.time() - t0 < timeout and proc.poll() is None:
+                while time.time() - t0 < test_time.scaled(timeout) and proc.poll() is None:
                     found = subprocess.run(["xdotool", "search", "--name", "^Error$"], env=env,
                                            capture_output=True, text=True).stdout.split()
                     if found:

@@ -17,6 +17,8 @@ import struct
 import subprocess
 import sys
 import time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
 
 # The capture must match the headless render of the same instant at least this well. Losses:
 # BT.709 RGB -> YUV 4:2:0 (chroma at half resolution: coloured edges blur; at 320x180 that alone
@@ -256,7 +258,7 @@ def case_interrupt(args, work):
         process = subprocess.Popen([args.runner, "video", "--size", "1280x720", "--fps", "60",
                                     "--out", out], stdout=subprocess.DEVNULL, stderr=log,
                                    start_new_session=True)
-        deadline = time.time() + 60
+        deadline = time.time() + test_time.scaled(60)
         frames = 0
         while time.time() < deadline and process.poll() is None:
             log.seek(0)
@@ -274,7 +276,7 @@ def case_interrupt(args, work):
             os.killpg(process.pid, sig)
         else:
             process.send_signal(sig)
-        code = process.wait(timeout=30)
+        code = process.wait(timeout=test_time.scaled(30))
         log.seek(0)
         tail = log.read().replace("\r", "\n").strip().splitlines()[-1:]
         print("%s after %d frames: exit %d, %s" % (label, frames, code, tail))
@@ -513,14 +515,14 @@ def case_safety(args, work):
         process = subprocess.Popen([tool, "--build", build, "--out", out, "--name", "demo"],
                                    env=dict(env, FAKE_MODE="slow-render"), stdout=subprocess.PIPE,
                                    stderr=subprocess.PIPE, text=True, start_new_session=True)
-        deadline = time.time() + 30
+        deadline = time.time() + test_time.scaled(30)
         started = []
         while time.time() < deadline and not started:
             started = glob.glob(os.path.join(os.path.dirname(out), ".compo.new-*", ".shot", "started"))
             time.sleep(0.05)
         check(bool(started), "the slow render did not start")
         (os.killpg if group else os.kill)(process.pid, sig)
-        _, err = process.communicate(timeout=30)
+        _, err = process.communicate(timeout=test_time.scaled(30))
         label = signal.Signals(sig).name
         print("%s: exit %d: %s" % (label, process.returncode, err.strip().splitlines()[-1:]))
         check(process.returncode == 128 + sig, "%s: exit %d, want %d" % (label, process.returncode, 128 + sig))

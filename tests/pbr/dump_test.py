@@ -3,6 +3,8 @@
 usage: dump_test.py RUNNER OUT_DIR CONFIG_H"""
 import os, re, shutil, subprocess, sys
 import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
 
 runner, out, config = sys.argv[1], sys.argv[2], sys.argv[3]
 defines = dict(re.findall(r'#define (\w+)[ \t]+(\S+)', open(config).read()))
@@ -28,7 +30,7 @@ def read_pfm(path):
     return data.reshape(h, w, 3)  # file order: row 0 = first stored row (PFM's bottom)
 
 def run(*args):
-    return subprocess.run([runner, 'dump', *args], capture_output=True, text=True, timeout=240)
+    return subprocess.run([runner, 'dump', *args], capture_output=True, text=True, timeout=test_time.scaled(240))
 
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)

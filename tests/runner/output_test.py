@@ -18,6 +18,8 @@ import sys
 import tempfile
 import threading
 import time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (time limits scaled by the machine's load)
 
 runner = os.path.abspath(sys.argv[1])
 work = tempfile.mkdtemp(prefix="runner-outputs-")
@@ -34,7 +36,7 @@ def check(ok, what):
 
 def run(args, **kwargs):
     return subprocess.run([runner] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          text=True, timeout=120, **kwargs)
+                          text=True, timeout=test_time.scaled(120), **kwargs)
 
 
 def one_line(r):
@@ -151,7 +153,7 @@ if shutil.which("ffmpeg"):
                          stderr=subprocess.PIPE, text=True)
     time.sleep(0.3)  # parsing is done, the precalc (about a second) is not
     p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=60)
+    _, err = p.communicate(timeout=test_time.scaled(60))
     check(p.returncode == 130 and "precalc failed" not in err and "interrupted" in err and not leftovers(work),
           f"SIGINT during a video's precalc: exit {p.returncode}: {err.strip()}")
 else:
@@ -212,11 +214,11 @@ for label, out in (("a missing folder", os.path.join(sound, "no", "such.wav")),
 made = os.path.join(work, "made-then-interrupted")
 p = subprocess.Popen([runner, "render", "--size", "64x36", "--time", "1", "--out", made],
                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-deadline = time.time() + 10
+deadline = time.time() + test_time.scaled(10)
 while not os.path.isdir(made) and time.time() < deadline:
     time.sleep(0.01)
 p.send_signal(signal.SIGINT)
-p.communicate(timeout=60)
+p.communicate(timeout=test_time.scaled(60))
 check(p.returncode == -signal.SIGINT and not os.path.exists(made),
       f"SIGINT during render's precalc: exit {p.returncode}, folder {'left' if os.path.exists(made) else 'gone'}")
 

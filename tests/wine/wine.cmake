@@ -14,7 +14,7 @@ add_test(NAME wine_packed_captures_identical COMMAND ${HOST_PYTHON} ${T}/wine/wi
     ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/intro-test.exe ${CMAKE_BINARY_DIR}/intro-test-unpacked.exe
     14.000 640x360 76.000 640x360)
 set(WINE_TESTS wine_end_to_end wine_pixels wine_packed_captures_identical)
-set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 600)
-# wine_pixels runs one exe per instant (18 beats and two 1080p instants, each a full precalc
-# with the song): 19 of them took 600 s with the machine shared at load 15, so it gets longer.
-set_tests_properties(wine_pixels PROPERTIES TIMEOUT 1500)
+# Limits for "hung" on an idle 2-core machine (each at least 4x the test's idle cost: the end to
+# end test 195 s, the packed captures 60 s), scaled by the load when ctest runs
+# (tests/timeouts.cmake). wine_pixels captures all its instants in one exe start.
+set_tests_properties(${WINE_TESTS} PROPERTIES FIXTURES_REQUIRED wine RESOURCE_LOCK wine TIMEOUT 900)

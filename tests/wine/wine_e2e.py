@@ -29,6 +29,8 @@ import numpy as np
 from PIL import Image
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "lib"))
+import test_time  # noqa: E402  (every wait scaled by the machine's load)
 from wine_fixture import wine_env  # noqa: E402
 
 MEAN_BOUND = 12.0       # per channel, 0..255: the scene's mean colour, not its details
@@ -49,7 +51,7 @@ def windows(env, name="intro"):
 
 def wait_window(env, proc, timeout=60, count=1):
     t0 = time.time()
-    while time.time() - t0 < timeout:
+    while time.time() - t0 < test_time.scaled(timeout):
         found = windows(env)
         if len(found) >= count:
             return found
@@ -73,10 +75,11 @@ def start(env, exe, *args):
 
 def expect_exit(proc, code, timeout, what):
     t0 = time.time()
+    timeout = test_time.scaled(timeout)
     got = wait_exit(proc, timeout)
     if got is None:
         proc.kill()
-        sys.exit(f"FAIL: {what}: the exe did not exit within {timeout} s")
+        sys.exit(f"FAIL: {what}: the exe did not exit within {timeout:.1f} s")
     print(f"{what}: exit code {got} after {time.time() - t0:.2f} s")
     if got != code:
         sys.exit(f"FAIL: {what}: exit code {got}, want {code}")
@@ -92,7 +95,7 @@ def wait_scene(env, proc, window, shot, first_look=SHOT_AFTER):
         subprocess.run(["import", "-window", window, shot], env=env, check=True)
         image = np.asarray(Image.open(shot).convert("RGB"), dtype=np.float64)
         mean = image.reshape(-1, 3).mean(axis=0)
-        if mean.max() >= BLACK or time.time() - t_window > SHOT_DEADLINE:
+        if mean.max() >= BLACK or time.time() - t_window > test_time.scaled(SHOT_DEADLINE):
             break
         time.sleep(1)
     h, w = image.shape[:2]
@@ -187,11 +190,11 @@ def closing_the_window_quits(env, exe):
             w.send_event(event, event_mask=X.NoEventMask)
         d.flush()
         sends += 1
-        if wait_exit(proc, CLOSE_RESEND) is not None or time.time() - t0 > CLOSE_BOUND:
+        if wait_exit(proc, CLOSE_RESEND) is not None or time.time() - t0 > test_time.scaled(CLOSE_BOUND):
             break
     d.close()
     print(f"closing the window: {sends} WM_DELETE_WINDOW request(s)")
-    expect_exit(proc, 0, max(0.1, CLOSE_BOUND - (time.time() - t0)), "closing the window (WM_DELETE_WINDOW)")
+    expect_exit(proc, 0, max(0.1, test_time.scaled(CLOSE_BOUND) - (time.time() - t0)) / test_time.factor(), "closing the window (WM_DELETE_WINDOW)")
 
 
 def message_box_then_exit_1(env, exe, what):
@@ -201,7 +204,7 @@ def message_box_then_exit_1(env, exe, what):
     t0 = time.time()
     code = None
     boxes_seen = False
-    while time.time() - t0 < 90 and code is None:
+    while time.time() - t0 < test_time.scaled(90) and code is None:
         found = windows(env)
         if found:
             time.sleep(0.5)
@@ -244,7 +247,7 @@ def first_frame_on_time(env, log_exe):
     window = wait_window(env, proc)[0]
     t0 = time.time()
     line = ""
-    while time.time() - t0 < 90 and not line:
+    while time.time() - t0 < test_time.scaled(90) and not line:
         time.sleep(1)
         if os.path.exists(log):
             line = next((l for l in open(log) if l.startswith("presented ms") and l.endswith("\n")), "")
