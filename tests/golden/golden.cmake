@@ -11,8 +11,12 @@ foreach(backend egl osmesa)
         --exact-as ${RUNNER} --runner ${CMAKE_BINARY_DIR}/intro-headless-minified --backend ${backend}
         --out ${CMAKE_BINARY_DIR}/golden-minified-${backend})
 endforeach()
+# The back ends agree: on the frames golden_egl and golden_osmesa rendered (a fixture: they run
+# first, and rendering them twice would cost the suite two more precalcs per scene).
 add_test(NAME golden_backends_agree COMMAND ${HOST_PYTHON} ${T}/golden/golden.py backends
-    --runner ${RUNNER} --out ${CMAKE_BINARY_DIR}/golden-backends)
+    --frames ${CMAKE_BINARY_DIR}/golden-egl ${CMAKE_BINARY_DIR}/golden-osmesa)
+set_tests_properties(golden_egl golden_osmesa PROPERTIES FIXTURES_SETUP golden_frames)
+set_tests_properties(golden_backends_agree PROPERTIES FIXTURES_REQUIRED golden_frames)
 add_test(NAME golden_harness_goes_red COMMAND ${HOST_PYTHON} ${T}/golden/golden.py selftest)
 # The native binaries take their float maths from src/platform/native/portable_math.cpp, none
 # from glibc's CPU-dependent versions (issue 23).

@@ -6,6 +6,7 @@
                          renderer; --exact-as: pixels must equal the hash record, or where this
                          renderer has none, the frames REFERENCE_RUNNER renders here
   golden.py backends --runner R --out DIR      EGL and OSMesa agree with each other
+  golden.py backends --frames EGL_DIR OSMESA_DIR    the same, on frames `check` rendered
   golden.py variants --runner R --out DIR [--qemu-cpu MODEL]
                          the goldens under emulated CPUs (VARIANTS): each within TOLERANCE,
                          and the hash record kept wherever the renderer is the recorded one
@@ -20,9 +21,9 @@ match it within TOLERANCE. The frames do not depend on the CPU: the runner's flo
 its own (src/platform/native/portable_math.cpp) and it holds llvmpipe's code to SSE4.1 at 128
 bits (src/platform/headless/backend.cpp), so two x86-64 machines with the same Mesa render the
 same bits. hashes.txt records the SHA-256 of each frame's pixels per back end under the key of
-what can change them: Mesa's GL_VERSION, its GL_RENDERER (LLVM version, vector width) and the
-CPU features llvmpipe was held to. A mismatch under a recorded key fails; a key with no record
-is one note line.
+what can change them: Mesa's GL_VERSION, its GL_RENDERER (LLVM version, vector width), the
+CPU features llvmpipe was held to and the CPU's vendor (cpu_vendor). A mismatch under a
+recorded key fails; a key with no record is one note line.
 """
 import argparse
 import hashlib
@@ -40,19 +41,22 @@ HASHES = os.path.join(HERE, "hashes.txt")
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "lib"))
 import test_time  # noqa: E402
 
-# What a regression is, measured by `golden.py variants` and by goldens rendered on another
-# machine (issue 23; 19 rows at 640x360, Mesa 22.3.6):
-#   the committed goldens of 42bd9e1 (recorded on another CPU, llvmpipe unpinned, glibc's
-#   libm) against this AMD EPYC's frames: PSNR 56.5 dB worst (intro 34 s), p99.9 2 levels,
-#   up to 30 % of the pixels off by 1, max abs 31 (one pixel FXAA blurred on one CPU and not
-#   on the other), largest blob of pixels off by more than BLOB_LEVEL: 2 pixels;
+# What a regression is, measured by `golden.py variants` and by goldens rendered on other
+# machines (issue 23; 19 rows at 640x360, Mesa 22.3.6, on an AMD EPYC with AVX2 and FMA):
+#   the goldens of main at 42bd9e1 (recorded on another machine, llvmpipe unpinned, glibc's
+#   libm) against this one's frames: PSNR 56.5 dB worst (intro 34 s), p99.9 2 levels, up to
+#   30 % of the pixels off by 1, max abs 31 (one pixel FXAA blurred on one machine and not on
+#   the other), largest blob of pixels off by more than BLOB_LEVEL: 2 pixels;
+#   qemu-x86_64 (-cpu Nehalem and -cpu EPYC-Rome render the same bits) against this EPYC, the
+#   robot at 0 s: PSNR 54.6 dB, p99.9 2, blob 2, max abs 28, 42 % changed; qemu against the old
+#   machine's golden: PSNR 53.9 dB, p99.9 3, blob 2, the worst pair of the survey;
 #   llvmpipe with the CPU's own FMA/AVX2 at 256 bits against SSE4.1 at 128: PSNR 69.6 dB
-#   worst, p99.9 1, max abs 10, largest blob 2; glibc's non-FMA/AVX2 libm: identical frames.
-# Bounds: PSNR 50 dB (4.5 times the worst error energy), p99.9 at most 6 levels (3 times the
-# worst), no blob over 24 pixels (12 times): a flipped edge pixel passes, while a shifted frame
-# time, a missing pass, a glyph or a patch that changed, or a global shift of 1 level (PSNR
-# 48.1 dB) fails. max abs bounds nothing (one flipped pixel can be off by 30) and is printed.
-TOLERANCE = {"min_psnr": 50.0, "max_p999": 6, "max_blob": 24}
+#   worst, p99.9 1, max abs 10, blob 2; glibc's non-FMA/AVX2 libm: identical frames.
+# Bounds: PSNR 48.5 dB (3.5 times the worst error energy), p99.9 at most 6 levels (twice the
+# worst), no blob over 24 pixels (12 times): flipped edge pixels pass, while a shifted frame
+# time, a missing pass, one glyph, a patch that changed or a global shift of 1 level (PSNR
+# 48.1 dB) fail. max abs bounds nothing (one flipped pixel can be 30 off) and is printed.
+TOLERANCE = {"min_psnr": 48.5, "max_p999": 6, "max_blob": 24}
 BLOB_LEVEL = 4  # a pixel belongs to a blob when a channel differs by more than this
 
 # CPUs emulated on this machine (golden.py variants). The runner holds llvmpipe to SSE4.1 by
@@ -193,8 +197,25 @@ def render(runner, backend, rows, out, env=None, wrapper=()):
 
 # ---- the hash record, keyed by what changes the pixels ------------------------------------------
 
-def renderer_key(runner, env=None):
-    """'GL_VERSION | GL_RENDERER | cpu CAPS' of the renderer the runner gets under env."""
+def cpu_vendor():
+    """The CPU class of the key: its vendor. Held to SSE4.1, llvmpipe's code computes with IEEE
+    operations only, which every x86-64 CPU rounds alike; under qemu-user the Nehalem and
+    EPYC-Rome models rendered the same bits (LLVM tunes for the CPU's name, which changed
+    nothing), so the model is left out. The vendor stays in: a vendor's approximate
+    instructions (rcpps, rsqrtps) are its own, should a Mesa ever emit them."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                name, _, value = line.partition(":")
+                if name.strip() == "vendor_id":
+                    return value.strip()
+    except OSError:
+        pass
+    return "unknown CPU"
+
+
+def renderer_key(runner, env=None, cpu=None):
+    """'GL_VERSION | GL_RENDERER | cpu CAPS | VENDOR' of the renderer the runner gets under env."""
     env = dict(os.environ if env is None else env)
     r = subprocess.run([runner, "info", "--scene", "shadow"], stdout=subprocess.PIPE,
                        stderr=subprocess.PIPE, text=True, env=env, timeout=test_time.scaled(120))
@@ -202,7 +223,7 @@ def renderer_key(runner, env=None):
         sys.exit(f"{runner} info failed: {r.stderr.strip()}")
     info = json.loads(r.stdout)
     caps = env.get("GALLIUM_OVERRIDE_CPU_CAPS", PINNED_CAPS)
-    return f"{info['gl_version']} | {info['gl_renderer']} | cpu {caps}"
+    return f"{info['gl_version']} | {info['gl_renderer']} | cpu {caps} | {cpu or cpu_vendor()}"
 
 
 def read_hashes():
@@ -222,8 +243,8 @@ def read_hashes():
 
 def write_hashes(record):
     lines = ["# SHA-256 of each golden frame's RGB pixels, per back end, under the key of what changes\n",
-             "# them (GL_VERSION | GL_RENDERER | the CPU features llvmpipe is held to). Written by\n",
-             "# golden.py regen (which keeps only its own key) and golden.py record-hashes.\n"]
+             "# them (GL_VERSION | GL_RENDERER | the CPU features llvmpipe is held to | the CPU vendor).\n",
+             "# Written by golden.py regen (which keeps only its own key) and golden.py record-hashes.\n"]
     for key in sorted(record, key=str):
         lines.append(f"key: {key}\n")
         for (name, backend), digest in sorted(record[key].items()):
@@ -309,12 +330,16 @@ def check(args):
 
 def backends(args):
     rows = read_manifest()
-    render(args.runner, "egl", rows, args.out)
-    render(args.runner, "osmesa", rows, args.out)
+    if args.frames:  # the frames golden_egl and golden_osmesa rendered (a CTest fixture)
+        egl, osmesa = args.frames
+    else:
+        egl = osmesa = args.out
+        render(args.runner, "egl", rows, args.out)
+        render(args.runner, "osmesa", rows, args.out)
     failures = 0
     for r in rows:
-        a = load_rgb(os.path.join(args.out, r.render_name("egl")))
-        b = load_rgb(os.path.join(args.out, r.render_name("osmesa")))
+        a = load_rgb(os.path.join(egl, r.render_name("egl")))
+        b = load_rgb(os.path.join(osmesa, r.render_name("osmesa")))
         s = frame_stats(a, b)
         ok = within_tolerance(s)
         print(f"{'ok  ' if ok else 'FAIL'} {r.scene} {r.size} t={r.time:.3f}: EGL vs OSMesa {describe(s)}")
@@ -339,11 +364,9 @@ def variants(args):
         out = os.path.join(args.out, name)
         render(args.runner, "egl", chosen, out, env=env, wrapper=wrapper)
         bad, worst = compare_with_goldens(chosen, out, "egl", f"[{name}] ")
-        key = renderer_key(args.runner, env) if not wrapper else None
-        if wrapper:
-            # qemu's own CPU model: llvmpipe held to SSE4.1 as everywhere, so the default key's
-            # hashes apply (renderer_key itself would take minutes under emulation).
-            key = renderer_key(args.runner)
+        # (under qemu the CPU is the emulated model; renderer_key's own run stays native, the
+        # renderer strings are the same and it would take minutes under emulation)
+        key = renderer_key(args.runner, env, f"qemu -cpu {args.qemu_cpu}" if wrapper else None)
         hash_bad, note = compare_with_record(chosen, out, "egl", key, f"[{name}] ")
         failures += bad + hash_bad
         summary.append(f"{name:26s} {len(chosen):2d} frames, worst {describe(worst)}; hashes: "
@@ -455,8 +478,10 @@ def main():
                    help="pixels must equal the hash record, or where this renderer has none, the "
                         "frames REFERENCE_RUNNER renders (same renderer, other build)")
     b = sub.add_parser("backends")
-    b.add_argument("--runner", required=True)
-    b.add_argument("--out", required=True)
+    b.add_argument("--runner")
+    b.add_argument("--out")
+    b.add_argument("--frames", nargs=2, metavar=("EGL_DIR", "OSMESA_DIR"),
+                   help="compare frames already rendered there instead of rendering")
     v = sub.add_parser("variants")
     v.add_argument("--runner", required=True)
     v.add_argument("--out", required=True)

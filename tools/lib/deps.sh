@@ -11,6 +11,7 @@ INTRO_PACKAGES=(
     xvfb xdotool x11-utils imagemagick                # Wine tests: display, keys, screenshots
     libsdl2-dev                                       # build/intro-edit: window, input, sound
     wine wine32 libgl1:i386 libgl1-mesa-dri:i386      # 32-bit Wine with Mesa
+    qemu-user                                         # golden_cpu_variants: a frame on an emulated CPU
 )
 
 intro_missing_packages() {
