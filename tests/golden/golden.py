@@ -51,8 +51,10 @@ import test_time  # noqa: E402
 #   robot at 0 s: PSNR 54.6 dB, p99.9 2, blob 2, max abs 28, 42 % changed; qemu against the old
 #   machine's golden: PSNR 53.9 dB, p99.9 3, blob 2, the worst pair of the survey;
 #   llvmpipe with the CPU's own FMA/AVX2 at 256 bits against SSE4.1 at 128: PSNR 69.6 dB
-#   worst, p99.9 1, max abs 10, blob 2; glibc's non-FMA/AVX2 libm: identical frames.
-# Bounds: PSNR 48.5 dB (3.5 times the worst error energy), p99.9 at most 6 levels (twice the
+#   worst, p99.9 1, max abs 10, blob 2; SSE4.1 at 256 bits (other code paths for 8-wide
+#   vectors): PSNR 53.0 dB worst, p99.9 3, blob 2, max abs 32, 58 % changed, the worst
+#   variant; glibc's non-FMA/AVX2 libm: identical frames.
+# Bounds: PSNR 48.5 dB (2.8 times the worst error energy), p99.9 at most 6 levels (twice the
 # worst), no blob over 24 pixels (12 times): flipped edge pixels pass, while a shifted frame
 # time, a missing pass, one glyph, a patch that changed or a global shift of 1 level (PSNR
 # 48.1 dB) fail. max abs bounds nothing (one flipped pixel can be 30 off) and is printed.
