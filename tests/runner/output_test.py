@@ -151,7 +151,9 @@ if shutil.which("ffmpeg"):
     p = subprocess.Popen([runner, "video", "--size", "64x36", "--fps", "10", "--out",
                           os.path.join(work, "interrupted.mp4")], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
-    time.sleep(0.3)  # parsing is done, the precalc (about a second) is not
+    # parsing is done, the precalc (about a second idle) is not; both stretch alike on a busy
+    # machine (at load 28 an unscaled 0.3 s came before the runner's SIGINT handler)
+    time.sleep(test_time.scaled(0.3))
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=test_time.scaled(60))
     check(p.returncode == 130 and "precalc failed" not in err and "interrupted" in err and not leftovers(work),
